@@ -40,9 +40,10 @@ typedef struct bl_run_opts {
   const double *x;            /* output points on the bridge [m], 0..Lb */
   volatile const int *cancel; /* optional: non-zero cancels the run */
   double t_after;             /* < 0: use model solver.t_after */
-  int no_forces;              /* 1: the recorder does not use P: the cars that have left the
-                               * track (which no longer act on it) are not integrated and
-                               * their P is the static load (spectra) */
+  int no_forces;              /* 1: the recorder does not use P (spectra): the contact forces
+                               * are not computed (P passed to the recorder is not defined),
+                               * and the cars that have left the track (which no longer act
+                               * on it) are not integrated */
 } bl_run_opts;
 
 /* Run summary filled by bl_solver_run. */
@@ -63,6 +64,11 @@ int bl_solver_check_model(const bl_model *m, bl_error *err);
 int bl_solver_new(const bl_model *m, bl_solver **out, bl_error *err);
 /* Like bl_solver_new but with an explicit approach (for comparisons). */
 int bl_solver_new_approach(const bl_model *m, bl_approach a, bl_solver **out, bl_error *err);
+/* The solver of base's model with irregularity.seed = seed: only the
+ * irregularity profile is built; the speed-independent set-up (modes, rail
+ * shapes, tables) is shared with base, which must outlive it.  Its runs give
+ * the same results as a solver prepared from scratch with that seed. */
+int bl_solver_reseed(const bl_solver *base, uint64_t seed, bl_solver **out, bl_error *err);
 int bl_solver_run(const bl_solver *s, double speed_mps, const bl_run_opts *opt,
                   const bl_recorder *rec, bl_run_info *info, bl_error *err);
 const char *bl_solver_name(const bl_solver *s);

@@ -109,12 +109,33 @@ int bl_solver_run(const bl_solver *s, double v, const bl_run_opts *opt, const bl
   return s->ops->run(s, v, opt, rec, info, err);
 }
 
+int bl_solver_reseed(const bl_solver *base, uint64_t seed, bl_solver **out, bl_error *err) {
+  *out = NULL;
+  bl_solver *s = calloc(1, sizeof *s);
+  if (!s) return bl_error_set(err, BL_ENOMEM, "out of memory (solver)");
+  s->ops = base->ops;
+  int rc = bl_model_copy(&s->model, &base->model, err);
+  if (rc) {
+    free(s);
+    return rc;
+  }
+  s->model.irregularity.seed = seed;
+  s->impl = base->impl, s->impl_shared = 1;
+  if (s->model.train.cars.ncars > 0 && (rc = bl_train_axles(&s->model.train.cars, &s->axles, err))) goto fail;
+  if ((rc = bl_model_profile(&s->model, &s->profile, err))) goto fail;
+  *out = s;
+  return 0;
+fail:
+  bl_solver_free(s);
+  return rc;
+}
+
 const char *bl_solver_name(const bl_solver *s) { return s->ops->name; }
 const bl_model *bl_solver_model(const bl_solver *s) { return &s->model; }
 
 void bl_solver_free(bl_solver *s) {
   if (!s) return;
-  if (s->ops && s->ops->destroy && s->impl) s->ops->destroy(s);
+  if (s->ops && s->ops->destroy && s->impl && !s->impl_shared) s->ops->destroy(s);
   bl_axles_free(&s->axles);
   bl_profile_free(s->profile);
   bl_model_free(&s->model);

@@ -33,6 +33,7 @@ struct bl_solver {
   bl_axles axles;        /* axle list of the train */
   bl_profile *profile;   /* irregularity r(x) */
   void *impl;
+  int impl_shared;       /* impl belongs to another solver (bl_solver_reseed) */
 };
 
 extern const bl_solver_ops bl_approach1_ops, bl_approach2_ops, bl_fe_ops, bl_bridge_ops;

@@ -147,6 +147,7 @@ struct bl_mc_cache {
   const bl_mc_job *job;
   long npairs;
   cache_entry *e;
+  cache_entry *base;  /* per parameter set: the solver whose set-up the seeds share */
 };
 
 int bl_mc_cache_new(const bl_mc_job *j, bl_mc_cache **out, bl_error *err) {
@@ -155,14 +156,16 @@ int bl_mc_cache_new(const bl_mc_job *j, bl_mc_cache **out, bl_error *err) {
   if (rc) return rc;
   bl_mc_cache *c = calloc(1, sizeof *c);
   long np = (long)j->nsets * j->nseeds;
-  if (c) c->e = calloc((size_t)np, sizeof *c->e);
-  if (!c || !c->e) {
+  if (c) c->e = calloc((size_t)np, sizeof *c->e), c->base = calloc((size_t)j->nsets, sizeof *c->base);
+  if (!c || !c->e || !c->base) {
+    if (c) free(c->e), free(c->base);
     free(c);
     return bl_error_set(err, BL_ENOMEM, "out of memory for %ld solver slots", np);
   }
   c->job = j;
   c->npairs = np;
   for (long i = 0; i < np; i++) omp_init_lock(&c->e[i].lock);
+  for (int i = 0; i < j->nsets; i++) omp_init_lock(&c->base[i].lock);
   *out = c;
   return 0;
 }
@@ -188,21 +191,42 @@ void bl_mc_cache_free(bl_mc_cache *c) {
     bl_solver_free(c->e[i].solver);
     omp_destroy_lock(&c->e[i].lock);
   }
-  free(c->e);
+  for (int i = 0; i < c->job->nsets; i++) { /* after the seeds' solvers that share them */
+    bl_solver_free(c->base[i].solver);
+    omp_destroy_lock(&c->base[i].lock);
+  }
+  free(c->e), free(c->base);
   free(c);
 }
 
-/* The solver of (set, seed), prepared by the first thread that needs it;
- * one lock per pair, so different seeds prepare in parallel. */
+/* The solver of parameter set `set` prepared once (its speed-independent
+ * set-up is shared by every seed), by the first thread that needs it. */
+static int base_get(bl_mc_cache *c, int set, const bl_solver **s, bl_error *err) {
+  cache_entry *e = &c->base[set];
+  omp_set_lock(&e->lock);
+  if (!e->solver && !e->rc) {
+    bl_error_clear(&e->err);
+    e->rc = bl_solver_new(&c->job->models[set], &e->solver, &e->err);
+  }
+  int rc = e->rc;
+  if (rc && err) *err = e->err;
+  *s = e->solver;
+  omp_unset_lock(&e->lock);
+  return rc;
+}
+
+/* The solver of (set, seed), made by the first thread that needs it from
+ * the set's base solver (bl_solver_reseed: only the profile of the seed is
+ * built; the rows are those of a solver prepared from scratch); one lock per
+ * pair, so different seeds are made in parallel. */
 static int cache_get(bl_mc_cache *c, int set, int seed, const bl_solver **s, bl_error *err) {
   cache_entry *e = &c->e[(long)set * c->job->nseeds + seed];
   omp_set_lock(&e->lock);
   if (!e->borrowed && !e->solver && !e->rc) {
-    /* a shallow copy is enough: bl_solver_new deep-copies what it keeps */
-    bl_model m = c->job->models[set];
-    m.irregularity.seed = c->job->seeds[seed];
+    const bl_solver *b = NULL;
     bl_error_clear(&e->err);
-    e->rc = bl_solver_new(&m, &e->solver, &e->err);
+    e->rc = base_get(c, set, &b, &e->err);
+    if (!e->rc) e->rc = bl_solver_reseed(b, c->job->seeds[seed], &e->solver, &e->err);
   }
   int rc = e->rc;
   if (rc && err) *err = e->err;

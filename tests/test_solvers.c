@@ -235,7 +235,7 @@ static void energy_run(bl_integrator integ, double dt, double *drift) {
   double v = 500; /* run length (2 L0 + Lb)/v = 0.155 s */
   long cap = (long)(0.2 / dt) + 10;
   double *E = calloc((size_t)cap, sizeof(double));
-  bl_engine_extra xt = {d0, E, cap, 1, 0};
+  bl_engine_extra xt = {d0, E, cap, 1, 0, 0};
   bl_run_opts o = {0, NULL, NULL, 0, 0};
   bl_run_info ri;
   assert_int_equal(bl_engine_run_x(s, S, v, &o, NULL, &ri, &xt, &e), 0);
@@ -275,7 +275,7 @@ static void test_convective(void **st) {
     bl_history h;
     bl_history_init(&h);
     bl_recorder rec = bl_history_recorder(&h);
-    bl_engine_extra xt = {NULL, NULL, 0, 0, c};
+    bl_engine_extra xt = {NULL, NULL, 0, 0, c, 0};
     bl_run_opts o = {1, &x, NULL, -1, 0};
     bl_run_info ri;
     assert_int_equal(bl_engine_run_x(s, bl_modal_structure(s), 70, &o, &rec, &ri, &xt, &e), 0);
@@ -336,10 +336,11 @@ static void four_cars(bl_model *m, double len) {
   m->solver.dt = 1e-3;
 }
 
-/* bl_run_opts.no_forces (spectra): the cars that have left the track are
- * not integrated, which leaves the bridge response bit for bit unchanged;
- * their contact force is then the static load.  Four 2-DOF cars 30 m apart
- * on an irregular track (the cars move before they reach the bridge). */
+/* bl_run_opts.no_forces (spectra): the contact forces are not computed and
+ * the cars that have left the track are not integrated, which leaves the
+ * bridge response bit for bit unchanged (while in the full run those cars
+ * still oscillate).  Four 2-DOF cars 30 m apart on an irregular track (the
+ * cars move before they reach the bridge). */
 static void test_no_forces(void **st) {
   (void)st;
   bl_model m;
@@ -360,17 +361,13 @@ static void test_no_forces(void **st) {
     assert_int_equal(h[0].nt, h[1].nt);
     assert_memory_equal(h[0].w, h[1].w, sizeof(double) * 2 * (size_t)h[0].nt);
     assert_memory_equal(h[0].a, h[1].a, sizeof(double) * 2 * (size_t)h[0].nt);
+    /* (with no_forces the contact forces are not computed: P is not compared) */
     const bl_axles *ax = &s->axles;
     int gone = 0, differ = 0;
     for (long k = 0; k < h[0].nt; k++)
       for (int i = 0; i < ax->n; i++) {
-        double xk = bl_axle_x(s, i, 40, h[0].t[k]), P0 = h[0].P[k * ax->n + i], P1 = h[1].P[k * ax->n + i];
-        if (xk > m.bridge.L + m.rail.L0) {
-          assert_true(P1 == ax->load_N[i]);
-          gone++, differ += P0 != P1;
-        } else {
-          assert_true(P0 == P1);
-        }
+        double xk = bl_axle_x(s, i, 40, h[0].t[k]), P0 = h[0].P[k * ax->n + i];
+        if (xk > m.bridge.L + m.rail.L0) gone++, differ += P0 != ax->load_N[i];
       }
     assert_true(gone > 1000);
     assert_true(differ > 0); /* the cars that left still oscillate in the full run */

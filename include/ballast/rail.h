@@ -33,6 +33,8 @@ typedef struct bl_rail_psi {
   double x0, x1;         /* -L0, Lb + L0 */
   double *xn;            /* node coordinates (nel+1) */
   double *val;           /* 2*(nel+1) * nmodes: (Psi, Psi') at each node, modes inner */
+  double *ih;            /* 1 / element length (nel) */
+  double e1, e2;         /* elements per metre on the approaches, on the bridge */
 } bl_rail_psi;
 /* h_m: target element length (0: default 1 cm). */
 int bl_rail_psi_new(const bl_model *m, const bl_bridge_modes *bm, double h_m,

@@ -11,12 +11,15 @@
 #include <stdlib.h>
 #include <string.h>
 #include "modal.h"
+#include "rail_kernel.h"
 
 typedef struct a1 {
   bl_structure st;
   bl_modal_base base;
   int Nr;
   double k1, L0;   /* pi/Lr, L0 */
+  bl_rail_kernel kern; /* rail-mode sums for the run's step coefficients */
+  int has_kern;
 } a1;
 
 typedef struct brd_ctx {
@@ -27,14 +30,23 @@ typedef struct brd_ctx {
   double *s, *c;   /* scratch nr */
 } brd_ctx;
 
+/* s[n] = sin((n+1) theta), c[n] = cos((n+1) theta) by rotations: four
+ * independent chains z_{n+4} = z_n z_4 (z_n = cos + i sin of n theta), each
+ * rotation of modulus one, so the rounding grows linearly with n. */
 static void sines(double theta, int nr, double *s, double *c) {
-  double s1 = sin(theta), c1 = cos(theta), two = 2 * c1;
-  double sp = 0, cp = 1, sn = s1, cn = c1;
-  for (int n = 0; n < nr; n++) {
-    s[n] = sn, c[n] = cn;
-    double sn2 = two * sn - sp, cn2 = two * cn - cp;
-    sp = sn, cp = cn, sn = sn2, cn = cn2;
-  }
+  double s1 = sin(theta), c1 = cos(theta);
+  double zs[4], zc[4];
+  zs[0] = s1, zc[0] = c1;
+  for (int q = 1; q < 4; q++) zs[q] = zs[q - 1] * c1 + zc[q - 1] * s1, zc[q] = zc[q - 1] * c1 - zs[q - 1] * s1;
+  double s4 = zs[3], c4 = zc[3];
+  int n = 0;
+  for (; n + 4 <= nr; n += 4)
+    for (int q = 0; q < 4; q++) {
+      s[n + q] = zs[q], c[n + q] = zc[q];
+      double a = zs[q] * c4 + zc[q] * s4, b = zc[q] * c4 - zs[q] * s4;
+      zs[q] = a, zc[q] = b;
+    }
+  for (int q = 0; n < nr; n++, q++) s[n] = zs[q], c[n] = zc[q];
 }
 
 static void brd_point(void *vp, double x, double w, int onb, const double *B, const double *R) {
@@ -115,7 +127,16 @@ static int a1_prepare(bl_solver *s, bl_error *err) {
     st->K.D[n] = (m->rail.EI * k * k * k * k + m->ballast.kz + rr2 * m->ballast.kx * k * k) * Lr / 2;
     st->C.D[n] = (m->ballast.cz + rr2 * m->ballast.cx * k * k) * Lr / 2;
   }
+  /* the tables for the coefficients of engine.c's step: Newmark average
+   * acceleration cg = dt/2, cb = dt^2/4 (formed as there), RK4 cg = cb = 0;
+   * without them (too large) the engine takes the direct Woodbury step */
+  double dt = m->solver.dt, cg = 0, cb = 0;
+  if (m->solver.integrator != BL_INTEG_RK4) cg = 0.5 * dt, cb = 0.25 * dt * dt;
+  int kr = nb > 0 ? bl_rail_kernel_build(&p->kern, st, p->k1, -p->L0, cg, cb) : -2;
   s->impl = p;
+  if (kr == -1) return bl_error_set(err, BL_ENOMEM, "out of memory (Approach 1 rail-mode tables)");
+  p->has_kern = kr == 0;
+  st->kernel[0] = p->has_kern ? &p->kern : NULL;
   return 0;
 }
 
@@ -129,6 +150,7 @@ static void a1_destroy(bl_solver *s) {
   a1 *p = s->impl;
   if (!p) return;
   bl_arrow_free(&p->st.M), bl_arrow_free(&p->st.C), bl_arrow_free(&p->st.K);
+  bl_rail_kernel_free(&p->kern);
   bl_modal_base_free(&p->base);
   free(p);
 }

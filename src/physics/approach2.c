@@ -22,14 +22,14 @@ typedef struct a2 {
   bl_structure st;
   bl_modal_base base;
   int ngrid;
-  double x0, hx;
+  double x0, hx, ihx;
   double *tab;      /* ngrid x 3 x nb: M, C, K border columns */
 } a2;
 
 static void a2_border(const bl_structure *st, double x, double *Mc, double *Cc, double *Kc) {
   const a2 *p = st->data;
   int nb = st->nb;
-  double u = (x - p->x0) / p->hx;
+  double u = (x - p->x0) * p->ihx;
   if (u < 0 || u > p->ngrid - 1) { /* far from the bridge: no coupling */
     for (int m = 0; m < nb; m++) Mc[m] = Cc[m] = Kc[m] = 0;
     return;
@@ -44,11 +44,10 @@ static void a2_border(const bl_structure *st, double x, double *Mc, double *Cc, 
          w3 = 0.5 * f3 - 0.5 * f2;
   size_t r = 3 * (size_t)nb;
   const double *a = p->tab + i0 * r, *b = p->tab + i * r, *c = p->tab + (i + 1) * r, *d = p->tab + i3 * r;
-  for (int m = 0; m < 3 * nb; m++) {
-    double v = w0 * a[m] + w1 * b[m] + w2 * c[m] + w3 * d[m];
-    if (m < nb) Mc[m] = v;
-    else if (m < 2 * nb) Cc[m - nb] = v;
-    else Kc[m - 2 * nb] = v;
+  for (int m = 0; m < nb; m++) {
+    Mc[m] = w0 * a[m] + w1 * b[m] + w2 * c[m] + w3 * d[m];
+    Cc[m] = w0 * a[nb + m] + w1 * b[nb + m] + w2 * c[nb + m] + w3 * d[nb + m];
+    Kc[m] = w0 * a[2 * nb + m] + w1 * b[2 * nb + m] + w2 * c[2 * nb + m] + w3 * d[2 * nb + m];
   }
 }
 
@@ -71,7 +70,7 @@ static int border_tabulate(const bl_model *m, const bl_modal_base *b, a2 *p, bl_
   double hx = Lb / ceil(Lb / 0.1);
   double lo = fmax(-m->rail.L0, -pad), hi = fmin(Lb + m->rail.L0, Lb + pad);
   int ilo = (int)ceil(lo / hx - 1e-9), ihi = (int)floor(hi / hx + 1e-9), R = (int)ceil(10.0 / beta / hx);
-  p->x0 = ilo * hx, p->hx = hx, p->ngrid = ihi - ilo + 1;
+  p->x0 = ilo * hx, p->hx = hx, p->ihx = 1.0 / hx, p->ngrid = ihi - ilo + 1;
   int j0 = ilo - R, np = ihi - ilo + 2 * R, nbp = (int)lround(Lb / hx);
   static const double GX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
   static const double GW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};

@@ -29,6 +29,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "engine.h"
+#include "rail_kernel.h"
 #include "smalllu.h"
 
 typedef struct car_blk {
@@ -38,17 +39,21 @@ typedef struct car_blk {
   double Cia[64], Kia[64];                   /* ni x na */
   double Caa[64], Kaa[64];                   /* na x na */
   double ma[8];
+  size_t oa, on, onn;   /* offsets of its blocks in the coefset arrays (ni^2, ni na, na^2 per car) */
 } car_blk;
 
 typedef struct coefset {  /* everything that depends on (cg, cb) */
   double cg, cb;
   double *Alu;           /* per car ni x ni LU (row-major) */
+  double *Ainv;          /* per car ni x ni explicit inverse (row-major) */
   int *piv;
   double *YC, *YK;       /* per car ni x na: A^-1 C_ia, A^-1 K_ia */
   double *PC, *PK;       /* per car na x na: C_aa - E Y^C, K_aa - E Y^K */
   double *E;             /* per car na x ni: cg C_ai + cb K_ai */
   bl_arrow Ahat;         /* M + cg C + cb K (constant part) */
   bl_arrow_lu lu;
+  const bl_rail_kernel *kern; /* Approach 1 tables for this (cg, cb), or NULL */
+  double *kd;            /* with kern: Kc^(j)(theta_a - theta_b), 3 na^2 (see bl_rail_kernel_pairs) */
 } coefset;
 
 typedef struct work {
@@ -78,6 +83,12 @@ typedef struct work {
   double *zs, *ub, *bm;      /* its per-car blocks: na x (nb + 1), nb x 8, 8 x 8 */
   int *dense_piv;
   coefset cs0, cs1;
+  /* Approach 1 with rail-mode tables (woodbury_kernel): per slot theta, the
+   * pair products W (3 nr^2), their scratch, y0 (nq), z (nq), products of
+   * g, g', g'' with y0 (kp), u = P_st - kappa and the products with q'' (kq), and h_k as combinations
+   * h_k = sum_e (ka0 g_l + ka1 g'_l) + ka2 g''_k over the partners l = kl */
+  double *kth, *kW, *kscr, *ky0, *kz, *kp, *kq, *ka0, *ka1, *ka2;
+  int *kl, *kn, *kax;
   double *P;                 /* contact forces output */
   int no_forces;             /* bl_run_opts.no_forces */
   unsigned char *idle;       /* per car: not integrated in this call (car_idle) */
@@ -106,13 +117,14 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
     tnn += (size_t)w->cars[j].na * w->cars[j].na;
   }
   c->Alu = calloc(tot + 1, sizeof(double));
+  c->Ainv = calloc(tot + 1, sizeof(double));
   c->piv = calloc((size_t)w->nz + 1, sizeof(int));
   c->YC = calloc(tna + 1, sizeof(double));
   c->YK = calloc(tna + 1, sizeof(double));
   c->E = calloc(tna + 1, sizeof(double));
   c->PC = calloc(tnn + 1, sizeof(double));
   c->PK = calloc(tnn + 1, sizeof(double));
-  if (!c->Alu || !c->piv || !c->YC || !c->YK || !c->E || !c->PC || !c->PK) return -1;
+  if (!c->Alu || !c->Ainv || !c->piv || !c->YC || !c->YK || !c->E || !c->PC || !c->PK) return -1;
   if (bl_arrow_alloc(&c->Ahat, st->nb, st->nd) || bl_arrow_lu_alloc(&c->lu, st->nb, st->nd)) return -1;
   size_t oa = 0, on = 0, onn = 0;
   for (int j = 0; j < w->ncar; j++) {
@@ -124,6 +136,12 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
         A[(size_t)a * ni + b] = cb_->Mii[a * ni + b] + cg * cb_->Cii[a * ni + b] + cb * cb_->Kii[a * ni + b];
     if (ni > 0) {
       if (bl_lu_factor(ni, A, c->piv + cb_->z0)) return -2;
+      for (int col = 0; col < ni; col++) {
+        double e[8];
+        for (int a = 0; a < ni; a++) e[a] = a == col;
+        bl_lu_solve(ni, A, c->piv + cb_->z0, e);
+        for (int a = 0; a < ni; a++) c->Ainv[oa + (size_t)a * ni + col] = e[a];
+      }
       /* Y = A^-1 [C_ia, K_ia]: column l of each stored contiguously (na x ni) */
       for (int l = 0; l < na; l++)
         for (int a = 0; a < ni; a++) YC[(size_t)l * ni + a] = cb_->Cia[a * na + l], YK[(size_t)l * ni + a] = cb_->Kia[a * na + l];
@@ -144,23 +162,31 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
   }
   bl_arrow_combine(&c->Ahat, 1.0, &st->M, cg, &st->C, cb, &st->K);
   if (!st->border && bl_arrow_factor(&c->lu, &c->Ahat)) return -2;
+  c->kern = NULL, c->kd = NULL;
+  for (int i = 0; i < 2 && w->kth && !w->sp; i++)
+    if (st->kernel[i] && st->kernel[i]->cg == cg && st->kernel[i]->cb == cb) c->kern = st->kernel[i];
+  if (c->kern) { /* axle spacings are fixed: Kc at the differences once per run */
+    size_t na = (size_t)w->na;
+    if (!(c->kd = malloc(sizeof(double) * 3 * (na * na + 1)))) return -1;
+    for (size_t a = 0; a < na; a++)
+      for (size_t b = 0; b < na; b++) {
+        double d = bl_axle_x(w->s, (int)a, w->v, 0.0) - bl_axle_x(w->s, (int)b, w->v, 0.0);
+        bl_rail_kernel_kc(c->kern, c->kern->k1 * d, c->kd + 3 * (a * na + b));
+      }
+  }
   return 0;
 }
 
 static void coefset_free(coefset *c) {
-  free(c->Alu), free(c->piv), free(c->YC), free(c->YK), free(c->E), free(c->PC), free(c->PK);
+  free(c->kd), free(c->Alu), free(c->Ainv), free(c->piv), free(c->YC), free(c->YK), free(c->E), free(c->PC), free(c->PK);
   bl_arrow_free(&c->Ahat);
   bl_arrow_lu_free(&c->lu);
 }
 
 /* per-car offsets into the coefset arrays */
-static void car_offsets(const work *w, int j, size_t *oa, size_t *on, size_t *onn) {
-  *oa = *on = *onn = 0;
-  for (int i = 0; i < j; i++) {
-    *oa += (size_t)w->cars[i].ni * w->cars[i].ni;
-    *on += (size_t)w->cars[i].ni * w->cars[i].na;
-    *onn += (size_t)w->cars[i].na * w->cars[i].na;
-  }
+static inline void car_offsets(const work *w, int j, size_t *oa, size_t *on, size_t *onn) {
+  const car_blk *b = &w->cars[j];
+  *oa = b->oa, *on = b->on, *onn = b->onn;
 }
 
 /* Approach 2 (moving border, sparse contacts): the SDOFs of axles off the
@@ -193,7 +219,8 @@ static void sparse_rhs(work *w, const double *vq, const double *dq) {
 /* bl_lu_solve of the ncol columns of X (n rows of ncol, row-major) at once:
  * the same operations in the same order for every column, the inner loops
  * over the columns. */
-static void lu_solve_rows(int n, const double *A, const int *piv, double *X, int ncol) {
+static inline __attribute__((always_inline)) void lu_solve_rows(int n, const double *A, const int *piv, double *X,
+                                                                 int ncol) {
   for (int k = 0; k < n; k++) {
     int p = piv[k];
     if (p != k)
@@ -216,6 +243,49 @@ static void lu_solve_rows(int n, const double *A, const int *piv, double *X, int
   }
 }
 
+/* One car's block of the active set (sparse_solve_nb): its m SDOFs
+ * eliminated onto the bridge unknowns, A -= Ub B^-1 [L_b | rhs_p], with
+ * Zc = B^-1 [L_b | rhs_p] kept for the back-substitution; m and nb are
+ * compile-time constants where sparse_solve_nb dispatches on them. */
+static inline __attribute__((always_inline)) int car_block(work *w, const coefset *c, double *A, double *x,
+                                                           double *Zc, const int *act, const int m, const int nb) {
+  int nq = w->nq, nb1 = nb + 1;
+  double *Ub = w->ub, *Bm = w->bm;
+  for (int a = 0; a < m; a++) {
+    int k = act[a];
+    const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
+    const double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb, *bc = bm + nb, *bk = bc + nb;
+    double gk = g[nb + k];
+    for (int i = 0; i < nb; i++) {
+      double v = bm[i] + c->cg * bc[i] + c->cb * bk[i];
+      Ub[i * 8 + a] = v;                 /* column of axle k in the bridge rows */
+      Zc[a * nb1 + i] = v + gk * h[i];   /* row of axle k, bridge columns */
+    }
+    Zc[a * nb1 + nb] = w->rhs[nb + k];
+    for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
+  }
+  for (int a = 0; a < m; a++) { /* + sum_k g_k (bridge) h_k[l] in the column of axle l */
+    const double *g = w->G + (size_t)w->slot[act[a]] * nq, *h = w->H + (size_t)w->slot[act[a]] * nq;
+    for (int b = 0; b < m; b++) {
+      double hl = h[nb + act[b]];
+      if (hl != 0)
+        for (int i = 0; i < nb; i++) Ub[i * 8 + b] += g[i] * hl;
+    }
+  }
+  int piv[8];
+  if (bl_lu_factor_inl(m, Bm, piv)) return -1;
+  lu_solve_rows(m, Bm, piv, Zc, nb1);
+  for (int a = 0; a < m; a++) { /* A -= Ub Zc, x -= Ub z: row a of Zc at a time (unit stride) */
+    const double *za = Zc + a * nb1;
+    for (int i = 0; i < nb; i++) {
+      double u = Ub[i * 8 + a];
+      for (int col = 0; col < nb; col++) A[i * nb + col] -= u * za[col];
+      x[i] -= u * za[nb];
+    }
+  }
+  return 0;
+}
+
 /* The active-set matrix, unknowns [q_b, y_k of the axles on the track]:
  *   [ Q^ + sum_k g_k h_k^T (bridge part)   b_l + sum_k g_k h_k[l]  ]
  *   [ b_k^T + h_k^T (bridge part)          D_k delta_kl + h_k[l]   ],
@@ -224,11 +294,11 @@ static void lu_solve_rows(int n, const double *A, const int *piv, double *X, int
  * Each car's block (at most 8 axles) is eliminated by the Schur complement
  * onto the nb bridge unknowns (small LU with partial pivoting per block and
  * for the bridge block), instead of one LU of the whole active set. */
-static int sparse_solve(work *w, const coefset *c, int nr, double *qdd) {
-  (void)nr;
+static inline __attribute__((always_inline)) int sparse_solve_nb(work *w, const coefset *c, double *qdd,
+                                                                  const int nb) {
   const bl_structure *st = w->st;
-  int nb = st->nb, nd = st->nd, nq = w->nq, nb1 = nb + 1;
-  double *A = w->dense, *x = w->dense_b, *Z = w->zs, *Ub = w->ub, *Bm = w->bm;
+  int nd = st->nd, nq = w->nq, nb1 = nb + 1;
+  double *A = w->dense, *x = w->dense_b, *Z = w->zs;
   const double *QA = c->Ahat.Q;
   for (int i = 0; i < nb * nb; i++) A[i] = QA[i];
   for (int i = 0; i < nb; i++) x[i] = w->rhs[i];
@@ -250,46 +320,20 @@ static int sparse_solve(work *w, const coefset *c, int nr, double *qdd) {
       if (w->on[l]) act[m++] = l;
     if (m == 0) continue;
     double *Zc = Z + zo; /* m rows of nb + 1: B^-1 [L_b | rhs_p] */
-    for (int a = 0; a < m; a++) {
-      int k = act[a];
-      const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
-      const double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb, *bc = bm + nb, *bk = bc + nb;
-      double gk = g[nb + k];
-      for (int i = 0; i < nb; i++) {
-        double v = bm[i] + c->cg * bc[i] + c->cb * bk[i];
-        Ub[i * 8 + a] = v;                 /* column of axle k in the bridge rows */
-        Zc[a * nb1 + i] = v + gk * h[i];   /* row of axle k, bridge columns */
-      }
-      Zc[a * nb1 + nb] = w->rhs[nb + k];
-      for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
+    int rc;
+    switch (m) { /* the usual active counts of a car with up to 4 axles, unrolled */
+    case 1: rc = car_block(w, c, A, x, Zc, act, 1, nb); break;
+    case 2: rc = car_block(w, c, A, x, Zc, act, 2, nb); break;
+    case 3: rc = car_block(w, c, A, x, Zc, act, 3, nb); break;
+    case 4: rc = car_block(w, c, A, x, Zc, act, 4, nb); break;
+    default: rc = car_block(w, c, A, x, Zc, act, m, nb);
     }
-    for (int a = 0; a < m; a++) { /* + sum_k g_k (bridge) h_k[l] in the column of axle l */
-      const double *g = w->G + (size_t)w->slot[act[a]] * nq, *h = w->H + (size_t)w->slot[act[a]] * nq;
-      for (int b = 0; b < m; b++) {
-        double hl = h[nb + act[b]];
-        if (hl != 0)
-          for (int i = 0; i < nb; i++) Ub[i * 8 + b] += g[i] * hl;
-      }
-    }
-    int piv[8];
-    if (bl_lu_factor(m, Bm, piv)) return -1;
-    lu_solve_rows(m, Bm, piv, Zc, nb1);
-    for (int i = 0; i < nb; i++) {
-      const double *u = Ub + i * 8;
-      for (int col = 0; col < nb; col++) {
-        double s = 0;
-        for (int a = 0; a < m; a++) s += u[a] * Zc[a * nb1 + col];
-        A[i * nb + col] -= s;
-      }
-      double s = 0;
-      for (int a = 0; a < m; a++) s += u[a] * Zc[a * nb1 + nb];
-      x[i] -= s;
-    }
+    if (rc) return -1;
     zo += (size_t)m * nb1;
   }
   if (nb > 0) {
-    if (bl_lu_factor(nb, A, w->dense_piv)) return -1;
-    bl_lu_solve(nb, A, w->dense_piv, x);
+    if (bl_lu_factor_inl(nb, A, w->dense_piv)) return -1;
+    bl_lu_solve_inl(nb, A, w->dense_piv, x);
   }
   for (int i = 0; i < nb; i++) qdd[i] = x[i];
   for (int j = 0; j < nd; j++) qdd[nb + j] = w->rhs[nb + j] / c->Ahat.D[j];
@@ -312,6 +356,14 @@ static int sparse_solve(work *w, const coefset *c, int nr, double *qdd) {
     zo += (size_t)m * nb1;
   }
   return 0;
+}
+
+/* with the bridge-mode count known to the compiler for the default Nb = 6
+ * (the loops over the modes unrolled), else generic: the same operations */
+static int sparse_solve(work *w, const coefset *c, int nr, double *qdd) {
+  (void)nr;
+  if (w->st->nb == 6) return sparse_solve_nb(w, c, qdd, 6);
+  return sparse_solve_nb(w, c, qdd, w->st->nb);
 }
 
 /* A car whose axles are all off the track does not act on the structure.
@@ -439,6 +491,83 @@ static int woodbury(work *w, const coefset *c, int nr, double *qdd) {
   return 0;
 }
 
+/* Approach 1 with the rail-mode tables of rail_kernel.h: the same Woodbury
+ * identity as woodbury(), with the capacitance I + H^T Ahat^-1 G assembled
+ * from the pair products W_j = G^(j)T Ahat^-1 G (looked up, O(nr^2)) and the
+ * combinations h_k = sum (ka0 g_l + ka1 g'_l) + ka2 g''_k.  With rhs0 the
+ * right-hand side without the axle terms G u (u = P_st - kappa):
+ *   y0 = Ahat^-1 rhs0,  p_j = G^(j)T y0 + W_j u,  cap = I + A0 W0 + A1 W1 + A2 W2,
+ *   cap c = A0 p0 + A1 p1 + A2 p2,  q'' = Ahat^-1 (rhs0 + G (u - c)),
+ * and the products g^(j)_k . q'' = p_j - W_j c that step 7 needs (kq). */
+static int woodbury_kernel(work *w, const coefset *c, int nr, double *qdd) {
+  const bl_rail_kernel *K = c->kern;
+  int nq = w->nq;
+  double *y0 = w->ky0, *z = w->kz, *p0 = w->kp, *p1 = p0 + nr, *p2 = p1 + nr, *u = w->kq;
+  /* rhs here lacks the axle terms G u, u_k = P_st,k - kappa_k: they enter
+   * through W (p_j += W_j u) and the final solve (q'' = Ahat^-1 (rhs + G (u - c))) */
+  memcpy(y0, w->rhs, sizeof(double) * (size_t)nq);
+  bl_arrow_solve(&c->lu, y0);
+  if (nr == 0) {
+    memcpy(qdd, y0, sizeof(double) * (size_t)nq);
+    return 0;
+  }
+  for (int i = 0; i < nr; i++) {
+    const double *g = w->G + (size_t)i * nq, *g1 = w->G1 + (size_t)i * nq, *g2 = w->G2 + (size_t)i * nq;
+    double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0, t2 = 0;
+    int j = 0;
+    for (; j + 1 < nq; j += 2) {
+      s0 += g[j] * y0[j], s1 += g1[j] * y0[j], s2 += g2[j] * y0[j];
+      t0 += g[j + 1] * y0[j + 1], t1 += g1[j + 1] * y0[j + 1], t2 += g2[j + 1] * y0[j + 1];
+    }
+    for (; j < nq; j++) s0 += g[j] * y0[j], s1 += g1[j] * y0[j], s2 += g2[j] * y0[j];
+    p0[i] = s0 + t0, p1[i] = s1 + t1, p2[i] = s2 + t2;
+    int k = w->kax[i];
+    u[i] = w->Pst[k] - w->kap[k];
+  }
+  bl_rail_kernel_pairs(K, &c->lu, nr, nq, w->kth, w->G, w->G1, w->G2, w->kax, w->na, c->kd, w->kW, w->kscr);
+  size_t nn = (size_t)nr * nr;
+  const double *W0 = w->kW, *W1 = W0 + nn, *W2 = W1 + nn;
+  for (int i = 0; i < nr; i++) {
+    const double *w0 = W0 + (size_t)i * nr, *w1 = W1 + (size_t)i * nr, *w2 = W2 + (size_t)i * nr;
+    double s0 = 0, s1 = 0, s2 = 0;
+    for (int b = 0; b < nr; b++) s0 += w0[b] * u[b], s1 += w1[b] * u[b], s2 += w2[b] * u[b];
+    p0[i] += s0, p1[i] += s1, p2[i] += s2;
+  }
+  for (int i = 0; i < nr; i++) {
+    double *row = w->cap + (size_t)i * nr, a2 = w->ka2[i];
+    const double *w2 = W2 + (size_t)i * nr;
+    double rb = a2 * p2[i];
+    for (int b = 0; b < nr; b++) row[b] = (i == b) + a2 * w2[b];
+    for (int e = 0; e < w->kn[i]; e++) {
+      int l = w->kl[i * 8 + e];
+      double a0 = w->ka0[i * 8 + e], a1 = w->ka1[i * 8 + e];
+      const double *w0 = W0 + (size_t)l * nr, *w1 = W1 + (size_t)l * nr;
+      for (int b = 0; b < nr; b++) row[b] += a0 * w0[b] + a1 * w1[b];
+      rb += a0 * p0[l] + a1 * p1[l];
+    }
+    w->capb[i] = rb;
+  }
+  if (bl_lu_factor(nr, w->cap, w->cappiv)) return -1;
+  bl_lu_solve(nr, w->cap, w->cappiv, w->capb);
+  const double *cv = w->capb;
+  memcpy(z, w->rhs, sizeof(double) * (size_t)nq);
+  for (int b = 0; b < nr; b++) {
+    const double *g = w->G + (size_t)b * nq;
+    double cb = u[b] - cv[b];
+    for (int j = 0; j < nq; j++) z[j] += g[j] * cb;
+  }
+  bl_arrow_solve(&c->lu, z);
+  memcpy(qdd, z, sizeof(double) * (size_t)nq);
+  double *q0 = w->kq + nr, *q1 = q0 + nr, *q2 = q1 + nr;
+  for (int i = 0; i < nr; i++) {
+    const double *w0 = W0 + (size_t)i * nr, *w1 = W1 + (size_t)i * nr, *w2 = W2 + (size_t)i * nr;
+    double s0 = p0[i], s1 = p1[i], s2 = p2[i];
+    for (int b = 0; b < nr; b++) s0 -= w0[b] * cv[b], s1 -= w1[b] * cv[b], s2 -= w2[b] * cv[b];
+    q0[i] = s0, q1[i] = s1, q2[i] = s2;
+  }
+  return 0;
+}
+
 /* The core operation: accelerations a = [q'', z''] for predictors (dt, vt). */
 static int accel(work *w, coefset *c, double t, const double *dt_, const double *vt, double *acc) {
   const bl_structure *st = w->st;
@@ -449,15 +578,29 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
   double *qdd = acc, *zdd = acc + nq;
   /* 1. axles: position, irregularity, contact vectors */
   int nr = 0;
+  for (int k = 0; k < na; k++) w->x[k] = bl_axle_x(s, k, v, t);
+  for (int j = 0; j < w->ncar; j++) { /* the profile is not needed under a car that has left (car_idle) */
+    const car_blk *cb_ = &w->cars[j];
+    int gone = w->no_forces;
+    for (int k = cb_->ax0; k < cb_->ax0 + cb_->na && gone; k++) gone = w->x[k] > st->x_hi;
+    for (int k = cb_->ax0; k < cb_->ax0 + cb_->na; k++)
+      if (gone)
+        w->r0[k] = w->r1[k] = w->r2[k] = 0;
+      else
+        bl_profile_eval(s->profile, w->x[k], &w->r0[k], &w->r1[k], &w->r2[k]);
+  }
   for (int k = 0; k < na; k++) {
-    double x = bl_axle_x(s, k, v, t);
-    w->x[k] = x;
-    bl_profile_eval(s->profile, x, &w->r0[k], &w->r1[k], &w->r2[k]);
+    double x = w->x[k];
     w->on[k] = (x >= st->x_lo && x <= st->x_hi);
     w->slot[k] = -1;
     if (w->on[k]) {
       w->slot[k] = nr;
       st->contact(st, k, x, w->G + (size_t)nr * nq, w->G1 + (size_t)nr * nq, w->G2 + (size_t)nr * nq);
+      if (c->kern) {
+        double th = c->kern->k1 * (x - c->kern->x0);
+        w->kth[nr] = th < 0 ? 0 : (th > M_PI ? M_PI : th);
+        w->kax[nr] = k;
+      }
       nr++;
     }
   }
@@ -465,14 +608,14 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
   if (st->border) {
     sparse_rhs(w, vq, dq);
   } else {
-    bl_arrow_matvec(&st->C, vq, w->rhs);
-    bl_arrow_matvec(&st->K, dq, w->tmpq);
-    for (int i = 0; i < nq; i++) w->rhs[i] = -w->rhs[i] - w->tmpq[i];
+    bl_arrow_matvec2(&st->C, vq, &st->K, dq, w->rhs);
+    for (int i = 0; i < nq; i++) w->rhs[i] = -w->rhs[i];
   }
-  for (int k = 0; k < na; k++)
+  for (int k = 0; k < na && !c->kern; k++) /* (woodbury_kernel adds g_k (P_st,k - kappa_k) itself) */
     if (w->on[k]) {
       const double *g = w->G + (size_t)w->slot[k] * nq;
-      for (int i = 0; i < (w->sp ? w->nb : nq); i++) w->rhs[i] += g[i] * w->Pst[k];
+      int n = w->sp ? w->nb : nq;
+      for (int i = 0; i < n; i++) w->rhs[i] += g[i] * w->Pst[k];
       if (w->sp) w->rhs[w->nb + k] += g[w->nb + k] * w->Pst[k];
     }
   /* 3. axle predictor kinematics */
@@ -480,14 +623,21 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
     if (w->on[k]) {
       const double *g = w->G + (size_t)w->slot[k] * nq, *g1 = w->G1 + (size_t)w->slot[k] * nq,
                    *g2 = w->G2 + (size_t)w->slot[k] * nq;
-      /* the five products of gdot/g1dot in one pass (independent sums,
-       * each in the order of dot) */
-      int n = w->sp ? w->nb : nq;
-      double gd = 0, gv = 0, g1d = 0, g1v = 0, g2d = 0;
-      for (int i = 0; i < n; i++) {
+      /* the five products in one pass, each as two interleaved partial sums
+       * (independent additions: the loop is not bound by their latency) */
+      int n = w->sp ? w->nb : nq, i = 0;
+      double gd = 0, gv = 0, g1d = 0, g1v = 0, g2d = 0, hd = 0, hv = 0, h1d = 0, h1v = 0, h2d = 0;
+      for (; i + 1 < n; i += 2) {
+        gd += g[i] * dq[i], gv += g[i] * vq[i];
+        g1d += g1[i] * dq[i], g1v += g1[i] * vq[i], g2d += g2[i] * dq[i];
+        hd += g[i + 1] * dq[i + 1], hv += g[i + 1] * vq[i + 1];
+        h1d += g1[i + 1] * dq[i + 1], h1v += g1[i + 1] * vq[i + 1], h2d += g2[i + 1] * dq[i + 1];
+      }
+      for (; i < n; i++) {
         gd += g[i] * dq[i], gv += g[i] * vq[i];
         g1d += g1[i] * dq[i], g1v += g1[i] * vq[i], g2d += g2[i] * dq[i];
       }
+      gd += hd, gv += hv, g1d += h1d, g1v += h1v, g2d += h2d;
       if (w->sp) gd += g[w->nb + k] * dq[w->nb + k], gv += g[w->nb + k] * vq[w->nb + k];
       w->ut[k] = gd + w->r0[k];
       w->udt[k] = gv + vc * g1d + v * w->r1[k];
@@ -506,15 +656,20 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
     }
     size_t oa, on, onn;
     car_offsets(w, j, &oa, &on, &onn);
-    double *e = w->ez + cb_->z0;
+    double *e = w->ez + cb_->z0, f[8];
     for (int a = 0; a < ni; a++) {
       double sum = 0;
       for (int b = 0; b < ni; b++)
         sum += cb_->Cii[a * ni + b] * vz[cb_->z0 + b] + cb_->Kii[a * ni + b] * dz[cb_->z0 + b];
       for (int l = 0; l < nac; l++) sum += cb_->Cia[a * nac + l] * w->udt[a0 + l] + cb_->Kia[a * nac + l] * w->ut[a0 + l];
+      f[a] = sum;
+    }
+    for (int a = 0; a < ni; a++) { /* e = A^-1 f */
+      const double *ai = c->Ainv + oa + (size_t)a * ni;
+      double sum = 0;
+      for (int b = 0; b < ni; b++) sum += ai[b] * f[b];
       e[a] = sum;
     }
-    if (ni > 0) bl_lu_solve(ni, c->Alu + oa, c->piv + cb_->z0, e);
     for (int k = 0; k < nac; k++) {
       int K = a0 + k;
       double ck = w->mass[K] * w->uddc[K];
@@ -531,10 +686,32 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
     int sl = w->slot[k];
     const double *g = w->G + (size_t)sl * nq, *g1 = w->G1 + (size_t)sl * nq, *g2 = w->G2 + (size_t)sl * nq;
     int nlen = w->sp ? w->nb : nq, nb = w->nb;
-    for (int i = 0; i < nlen; i++) w->rhs[i] -= g[i] * w->kap[k];
+    if (!c->kern)
+      for (int i = 0; i < nlen; i++) w->rhs[i] -= g[i] * w->kap[k];
     if (w->sp) w->rhs[nb + k] -= g[nb + k] * w->kap[k];
-    double *h = w->H + (size_t)sl * nq;
     double mk = w->mass[k];
+    if (c->kern) { /* h_k as a combination of the partners' contact vectors */
+      int j = w->axle_car[k], ne = 1;
+      const car_blk *cb_ = &w->cars[j];
+      int nac = cb_->na, a0 = cb_->ax0, kl = k - a0;
+      size_t oa, on, onn;
+      car_offsets(w, j, &oa, &on, &onn);
+      w->kl[sl * 8] = sl, w->ka0[sl * 8] = mk, w->ka1[sl * 8] = 2 * vc * c->cg * mk;
+      w->ka2[sl] = mk * vc * vc * c->cb;
+      for (int l = 0; l < nac; l++) {
+        int L = a0 + l;
+        if (!w->on[L]) continue;
+        double pc = c->PC[onn + (size_t)kl * nac + l], pk = c->PK[onn + (size_t)kl * nac + l];
+        if (pc == 0 && pk == 0) continue;
+        int e = L == k ? 0 : ne++;
+        if (e) w->kl[sl * 8 + e] = w->slot[L], w->ka0[sl * 8 + e] = 0, w->ka1[sl * 8 + e] = 0;
+        w->ka0[sl * 8 + e] += pc * c->cg + pk * c->cb;
+        w->ka1[sl * 8 + e] += pc * vc * c->cb;
+      }
+      w->kn[sl] = ne;
+      continue;
+    }
+    double *h = w->H + (size_t)sl * nq;
     for (int i = 0; i < nlen; i++) h[i] = mk * (g[i] + 2 * vc * c->cg * g1[i] + vc * vc * c->cb * g2[i]);
     int j = w->axle_car[k];
     car_blk *cb_ = &w->cars[j];
@@ -559,18 +736,21 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
       pcl[np] = pc, pkl[np] = pk, np++;
       if (w->sp) h[nb + L] += (pc * c->cg + pk * c->cb) * gl[np - 1][nb + L];
     }
-    double vcb = vc * c->cb;
-    for (int i = 0; i < nlen; i++) {
-      double hi = h[i];
-      for (int q = 0; q < np; q++) hi += pcl[q] * (c->cg * gl[q][i] + vcb * gl1[q][i]) + pkl[q] * c->cb * gl[q][i];
-      h[i] = hi;
+    double vcb = vc * c->cb, al[8], be[8];
+    for (int q = 0; q < np; q++) al[q] = pcl[q] * c->cg + pkl[q] * c->cb, be[q] = pcl[q] * vcb;
+    for (int q = 0; q < np; q++) { /* partner by partner: the loop over i is unit-stride */
+      const double *a = gl[q], *b = gl1[q];
+      double aq = al[q], bq = be[q];
+      for (int i = 0; i < nlen; i++) h[i] += aq * a[i] + bq * b[i];
     }
   }
   /* 6. Woodbury: (Ahat + G H^T) q'' = rhs; Approach 2: dense on the active set */
   if (st->border) {
     if (sparse_solve(w, c, nr, qdd)) return -1;
+  } else if (c->kern) {
+    if (woodbury_kernel(w, c, nr, qdd)) return -1;
   } else {
-  if (woodbury(w, c, nr, qdd)) return -1;
+    if (woodbury(w, c, nr, qdd)) return -1;
   }
   /* 7. car accelerations and contact forces */
   for (int k = 0; k < na; k++) {
@@ -579,11 +759,14 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
       const double *g = w->G + (size_t)sl * nq, *g1 = w->G1 + (size_t)sl * nq, *g2 = w->G2 + (size_t)sl * nq;
       int n = w->sp ? w->nb : nq;
       double gq = 0, g1q = 0, g2q = 0; /* gdot, g1dot, g1dot in one pass */
-      for (int i = 0; i < n; i++) gq += g[i] * qdd[i], g1q += g1[i] * qdd[i], g2q += g2[i] * qdd[i];
+      if (c->kern)
+        gq = w->kq[nr + sl], g1q = w->kq[2 * nr + sl], g2q = w->kq[3 * nr + sl];
+      else
+        for (int i = 0; i < n; i++) gq += g[i] * qdd[i], g1q += g1[i] * qdd[i], g2q += g2[i] * qdd[i];
       if (w->sp) gq += g[w->nb + k] * qdd[w->nb + k];
       w->sc[k] = c->cg * gq + vc * c->cb * g1q;
       w->sk[k] = c->cb * gq;
-      w->uddc[k] += gq + 2 * vc * c->cg * g1q + vc * vc * c->cb * g2q; /* now the full u'' */
+      w->uddc[k] += gq + 2 * vc * c->cg * g1q + vc * vc * c->cb * g2q; /* now the full u'' (for P) */
     } else {
       w->sc[k] = w->sk[k] = 0;
     }
@@ -604,7 +787,7 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
         sum += c->YC[on + (size_t)l * ni + a] * w->sc[a0 + l] + c->YK[on + (size_t)l * ni + a] * w->sk[a0 + l];
       zdd[cb_->z0 + a] = -sum;
     }
-    for (int k = 0; k < nac; k++) {
+    for (int k = 0; k < nac && !w->no_forces; k++) { /* contact forces: outputs only */
       int K = a0 + k;
       double f = w->mass[K] * w->uddc[K];
       for (int l = 0; l < nac; l++)
@@ -662,6 +845,12 @@ static int cars_init(work *w) {
     ax += na;
   }
   w->nz = z0;
+  size_t oa = 0, on = 0, onn = 0;
+  for (int j = 0; j < w->ncar; j++) {
+    car_blk *b = &w->cars[j];
+    b->oa = oa, b->on = on, b->onn = onn;
+    oa += (size_t)b->ni * b->ni, on += (size_t)b->ni * b->na, onn += (size_t)b->na * b->na;
+  }
   return ax == w->na ? 0 : -1;
 }
 
@@ -675,6 +864,8 @@ static void work_free(work *w) {
   free(w->bcol), free(w->dense), free(w->dense_b), free(w->dense_piv);
   free(w->zs), free(w->ub), free(w->bm);
   free(w->P), free(w->wpt), free(w->apt), free(w->phi);
+  free(w->kth), free(w->kW), free(w->kscr), free(w->ky0), free(w->kz), free(w->kp), free(w->kq);
+  free(w->ka0), free(w->ka1), free(w->ka2), free(w->kl), free(w->kn), free(w->kax);
   coefset_free(&w->cs0), coefset_free(&w->cs1);
 }
 
@@ -694,10 +885,14 @@ static int record(work *w, const bl_recorder *rec, double t, const double *q, co
   return rec->push(rec->ctx, t, w->wpt, w->apt, w->P);
 }
 
+/* all entries finite: a NaN or infinity makes the sum of the magnitudes
+ * non-finite (so does an overflow of that sum, above 1e308: diverged too) */
 static int finite_vec(const double *x, int n) {
-  for (int i = 0; i < n; i++)
-    if (!isfinite(x[i])) return 0;
-  return 1;
+  double s0 = 0, s1 = 0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) s0 += fabs(x[i]), s1 += fabs(x[i + 1]);
+  for (; i < n; i++) s0 += fabs(x[i]);
+  return isfinite(s0 + s1);
 }
 
 int bl_engine_run(const bl_solver *s, const bl_structure *st, double v, const bl_run_opts *opt,
@@ -777,6 +972,20 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   for (int i = 0; i < w.npts; i++)
     for (int m = 0; m < st->nb; m++) bl_bridge_mode_eval(st->bm, m, opt->x[i], &w.phi[(size_t)i * st->nb + m], NULL, NULL);
 
+  if ((st->kernel[0] || st->kernel[1]) && !w.sp && !(xtra && xtra->direct_woodbury)) {
+    size_t n8 = nan_ * 8;
+    w.kth = calloc(nan_, sizeof(double)), w.kW = calloc(3 * nan_ * nan_, sizeof(double));
+    w.kscr = calloc(4 * nan_ * ((size_t)st->nb + 1), sizeof(double));
+    w.ky0 = calloc((size_t)nq + 1, sizeof(double)), w.kz = calloc((size_t)nq + 1, sizeof(double));
+    w.kp = calloc(3 * nan_, sizeof(double)), w.kq = calloc(4 * nan_, sizeof(double));
+    w.ka0 = calloc(n8, sizeof(double)), w.ka1 = calloc(n8, sizeof(double)), w.ka2 = calloc(nan_, sizeof(double));
+    w.kl = calloc(n8, sizeof(int)), w.kn = calloc(nan_, sizeof(int)), w.kax = calloc(nan_, sizeof(int));
+    if (!w.kth || !w.kW || !w.kscr || !w.ky0 || !w.kz || !w.kp || !w.kq || !w.ka0 || !w.ka1 || !w.ka2 || !w.kl ||
+        !w.kn || !w.kax) {
+      rc = bl_error_set(err, BL_ENOMEM, "out of memory (integrator workspace)");
+      goto done;
+    }
+  }
   double dt = s->model.solver.dt;
   int rk4 = s->model.solver.integrator == BL_INTEG_RK4;
   const double beta = 0.25, gamma = 0.5;

@@ -30,6 +30,8 @@ int bl_arrow_alloc(bl_arrow *a, int nb, int nd);
 void bl_arrow_free(bl_arrow *a);
 /* y = A x (y and x of length nb + nd) */
 void bl_arrow_matvec(const bl_arrow *a, const double *x, double *y);
+/* y = A x + B z in one pass (same shapes) */
+void bl_arrow_matvec2(const bl_arrow *a, const double *x, const bl_arrow *b, const double *z, double *y);
 /* dst = a A + b B + c C (same shapes) */
 void bl_arrow_combine(bl_arrow *dst, double a, const bl_arrow *A, double b, const bl_arrow *B, double c,
                       const bl_arrow *C);
@@ -40,6 +42,8 @@ typedef struct bl_arrow_lu {
   double *S;      /* nb*nb LU of Q - U D^-1 L (row-major) */
   int *ipiv;
   double *Dinv;   /* nd */
+  double *Sinv;   /* nb*nb explicit inverse of the Schur block (row-major) */
+  double *UD;     /* nb*nd: U D^-1 */
   const bl_arrow *A;
   double *tmp;    /* nb */
 } bl_arrow_lu;
@@ -63,6 +67,9 @@ struct bl_structure {
   int sparse_d;              /* contact d-part is g[nb + k] only, g' = g'' = 0 there (Approach 2);
                               * required with a moving border */
   const bl_bridge_modes *bm; /* bridge modes: q_b[m] multiplies phi_m */
+  /* Approach 1: tables of the rail-mode sums for the step coefficients
+   * (cg, cb) the run will use (rail_kernel.h); NULL: direct Woodbury step */
+  const struct bl_rail_kernel *kernel[2];
   void *data;
 };
 
@@ -80,6 +87,7 @@ typedef struct bl_engine_extra {
   long energy_cap;
   int no_train;
   int no_convective;   /* drop v g_k', v^2 g_k'' in the contact kinematics */
+  int direct_woodbury; /* Approach 1: ignore st->kernel (the test of the tables) */
 } bl_engine_extra;
 int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const bl_run_opts *opt,
                     const bl_recorder *rec, bl_run_info *info, const bl_engine_extra *x, bl_error *err);

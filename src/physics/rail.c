@@ -50,11 +50,11 @@ double complex bl_rail_mode_mass(const bl_model *m, int n) {
 /* ---- Psi^(m): cubic Hermite FE solution of eq. (26) ---------------------- */
 static void hermite(double t, double h, double N[4], double dN[4], double d2N[4]) {
   /* on [0, h], t in [0, 1]; DOFs (w0, w0', w1, w1') */
-  double t2 = t * t, t3 = t2 * t;
+  double t2 = t * t, t3 = t2 * t, ih = 1.0 / h;
   N[0] = 1 - 3 * t2 + 2 * t3, N[1] = h * (t - 2 * t2 + t3), N[2] = 3 * t2 - 2 * t3, N[3] = h * (-t2 + t3);
-  dN[0] = (-6 * t + 6 * t2) / h, dN[1] = 1 - 4 * t + 3 * t2, dN[2] = (6 * t - 6 * t2) / h, dN[3] = -2 * t + 3 * t2;
-  d2N[0] = (-6 + 12 * t) / (h * h), d2N[1] = (-4 + 6 * t) / h, d2N[2] = (6 - 12 * t) / (h * h),
-  d2N[3] = (-2 + 6 * t) / h;
+  dN[0] = (-6 * t + 6 * t2) * ih, dN[1] = 1 - 4 * t + 3 * t2, dN[2] = (6 * t - 6 * t2) * ih, dN[3] = -2 * t + 3 * t2;
+  d2N[0] = (-6 + 12 * t) * ih * ih, d2N[1] = (-4 + 6 * t) * ih, d2N[2] = (6 - 12 * t) * ih * ih,
+  d2N[3] = (-2 + 6 * t) * ih;
 }
 
 static const double G4X[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
@@ -65,15 +65,15 @@ static const double G4W[4] = {0.3478548451374538, 0.6521451548625461, 0.65214515
 static int locate(const bl_rail_psi *p, double x, double *t, double *h) {
   double L0 = -p->x0, Lb = p->x1 - L0;
   int e;
-  if (x < 0) e = (int)((x - p->x0) / L0 * p->n1);
-  else if (x < Lb) e = p->n1 + (int)(x / Lb * p->n2);
-  else e = p->n1 + p->n2 + (int)((x - Lb) / L0 * p->n1);
+  if (x < 0) e = (int)((x - p->x0) * p->e1);
+  else if (x < Lb) e = p->n1 + (int)(x * p->e2);
+  else e = p->n1 + p->n2 + (int)((x - Lb) * p->e1);
   if (e < 0) e = 0;
   if (e > p->nel - 1) e = p->nel - 1;
   if (x < p->xn[e] && e > 0) e--;
   else if (x > p->xn[e + 1] && e < p->nel - 1) e++;
   *h = p->xn[e + 1] - p->xn[e];
-  *t = (x - p->xn[e]) / *h;
+  *t = (x - p->xn[e]) * p->ih[e];
   return e;
 }
 
@@ -116,6 +116,7 @@ void bl_rail_psi_free(bl_rail_psi *p) {
   if (!p) return;
   free(p->xn);
   free(p->val);
+  free(p->ih);
   free(p);
 }
 
@@ -130,18 +131,21 @@ int bl_rail_psi_new(const bl_model *m, const bl_bridge_modes *bm, double h_m, bl
   p->nmodes = nm, p->nel = nel, p->n1 = n1, p->n2 = n2, p->x0 = -L0, p->x1 = Lb + L0;
   p->xn = malloc((size_t)nn * sizeof(double));
   p->val = calloc((size_t)nm * ndof, sizeof(double));
+  p->ih = malloc((size_t)nel * sizeof(double));
   /* banded storage for dgbsv: kl = ku = 3, ldab = 2 kl + ku + 1 = 10 */
   const int kl = 3, ku = 3, ldab = 10;
   double *ab = calloc((size_t)ldab * ndof, sizeof(double));
   lapack_int *ipiv = malloc((size_t)ndof * sizeof(lapack_int));
   double *rhs = calloc((size_t)ndof * nm, sizeof(double));
-  if (!p->xn || !p->val || !ab || !ipiv || !rhs) {
+  if (!p->xn || !p->val || !p->ih || !ab || !ipiv || !rhs) {
     free(ab), free(ipiv), free(rhs), bl_rail_psi_free(p);
     return bl_error_set(err, BL_ENOMEM, "out of memory (rail shapes)");
   }
   for (int i = 0; i <= n1; i++) p->xn[i] = -L0 + L0 * i / n1;
   for (int i = 1; i <= n2; i++) p->xn[n1 + i] = Lb * i / n2;
+  p->e1 = n1 / L0, p->e2 = n2 / Lb;
   for (int i = 1; i <= n1; i++) p->xn[n1 + n2 + i] = Lb + L0 * i / n1;
+  for (int e = 0; e < nel; e++) p->ih[e] = 1.0 / (p->xn[e + 1] - p->xn[e]);
   double EI = m->rail.EI, kz = m->ballast.kz, kx = m->ballast.kx, rr = m->ballast.rr, rb = m->ballast.rb;
 #define AB(i, j) ab[(size_t)(j) * ldab + (kl + ku + (i) - (j))]
   for (int e = 0; e < nel; e++) {

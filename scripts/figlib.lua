@@ -56,7 +56,9 @@ function M.args(spec)
             "  --approach 1|2       solver (default: the figure's)\n" ..
             "  --speeds A:B:STEP    speed range in m/s, or a list v1,v2,... (default 10:90:0.5)\n" ..
             "  --threads N          threads for the spectra (default: all)\n" ..
-            "  --points N           evaluation points along the bridge (default 101)")
+            "  --points N           evaluation points along the bridge (default 101)\n" ..
+            "  --markers WHICH      resonance markers v_i = d_c f1/i (eq. 45): rigid (eq. 46, as in the\n" ..
+            "                       paper; default), coupled (track-bridge f1, ballast.modes) or none")
       for flag, help in pairs(spec.extra or {}) do print(string.format("  %-20s %s", flag, help)) end
       o.help = true
       return o
@@ -68,6 +70,12 @@ function M.args(spec)
     elseif f == "--speeds" then o.speeds = M.parse_speeds(value(f))
     elseif f == "--threads" then
       o.threads = tonumber(value(f)) or error("--threads: expected a number", 0)
+    elseif f == "--markers" then
+      local v = value(f)
+      if v ~= "coupled" and v ~= "rigid" and v ~= "none" then
+        error("--markers: '" .. v .. "' is not a choice (allowed: rigid, coupled, none)", 0)
+      end
+      o.markers = v
     elseif f == "--points" then
       o.points = tonumber(value(f)) or error("--points: expected a number", 0)
     elseif spec.extra and spec.extra[f] then
@@ -131,22 +139,6 @@ local function scaled(list, f)
   return out
 end
 
--- Resonance speeds of eq. (45) for mode 1 inside the plotted range, as markers.
-local function resonance_marks(m, results)
-  local info = ballast.info(m)
-  local lo, hi = math.huge, -math.huge
-  for _, r in ipairs(results) do
-    local v = r.s:column("v")
-    if #v > 0 then lo, hi = math.min(lo, v[1]), math.max(hi, v[#v]) end
-  end
-  local marks = {}
-  for i, v in ipairs(info.v_res[1] or {}) do
-    -- the labels of the CLI plots: v<mode>,<i> of eq. (45)
-    if v >= lo and v <= hi then marks[#marks + 1] = {x = v, label = string.format("v1,%d", i)} end
-  end
-  return marks
-end
-
 -- Panels a and b (and c: filtered acceleration) of a figure.
 -- panels: { {key = "w" | "wrel" | "a" | "af", file = "a", ylabel = ...}, ... }
 function M.plot(name, title, results, o, panels)
@@ -154,7 +146,23 @@ function M.plot(name, title, results, o, panels)
     io.stderr:write("gnuplot not found: no PNG written (CSV files are complete)\n")
     return
   end
-  local marks = resonance_marks(results[1].case.model, results)
+  -- resonance markers v_i = d_c f1 / i of eq. (45), labelled as in the CLI
+  -- plots; the paper's figures use the rigid bridge f1 of eq. (46), so
+  -- these scripts do too unless --markers coupled|none is given
+  local markers = o.markers or "rigid"
+  local rm = results[1].case.model
+  local r1 = ballast.resonance(rm, markers)
+  for _, r in ipairs(results) do
+    -- one set of markers: only when every case has the same speeds (a kx
+    -- family moves the coupled f1, Sect. 5.4.1)
+    local ri = ballast.resonance(r.case.model, markers)
+    if math.abs(ri.f1_Hz - r1.f1_Hz) > 1e-9 * r1.f1_Hz or ri.d_c ~= r1.d_c then
+      io.stderr:write(string.format("[%s] no resonance markers: f1 (%s) differs between the cases (%.4g, %.4g Hz)\n",
+                                    name, markers, r1.f1_Hz, ri.f1_Hz))
+      markers = "none"
+      break
+    end
+  end
   for _, p in ipairs(panels) do
     local series = {}
     for _, r in ipairs(results) do
@@ -168,7 +176,8 @@ function M.plot(name, title, results, o, panels)
       -- acceleration panels: the EN 1990 A2 limit for ballasted decks
       local accel = p.key == "a" or p.key == "af"
       ballast.plot{series = series, title = title .. " - " .. p.title, xlabel = "train speed v [m/s]",
-                   ylabel = p.ylabel, png = png, vmarks = marks, legend = #series > 4 and "columns" or "below",
+                   ylabel = p.ylabel, png = png, resonance = rm, markers = markers,
+                   legend = #series > 4 and "columns" or "below",
                    hline = accel and {y = 3.5, label = "EN 1990 A2 limit 3.5 m/s^2 (ballasted)"} or nil}
       print("wrote " .. png)
     end

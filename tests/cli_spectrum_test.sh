@@ -3,7 +3,9 @@
 # --speeds as a list, --vary PATH=V1,V2,... and PATH=xF1,F2,... (each
 # member checked against a separate run with --set), the one-line summary
 # (checked against the maxima of the CSV), --units kmh, text-plot labels
-# (y label with unit, the peak, raw = filtered), and --set with a bare name.
+# (y label with unit, the peak, raw = filtered), the resonance markers of
+# eq. (45) with the coupled f1 (from `modes --json`) or the rigid f1 of eq.
+# (46) (recomputed from the closed form), and --set with a bare name.
 set -u
 B=$(readlink -f "$1")
 tmp=$(mktemp -d /tmp/ballast-cli-spectrum.XXXXXX)
@@ -104,6 +106,58 @@ if command -v gnuplot >/dev/null; then
   "$B" spectrum $V --speeds 50:70:4 --dumb --units kmh >dk.out 2>/dev/null
   check "dumb: speed axis in km/h" 'grep -q "train speed v \[km/h\]" dk.out && grep -q "km/h" dk.out'
 fi
+
+# --- resonance markers v_i = d_c f1 / i (eq. 45): coupled f1 by default, rigid on request ---
+A="paper-application --approach 2 --speeds 40:90:10"
+"$B" modes paper-application --json >modes.json 2>/dev/null
+"$B" info paper-application --json >info.json 2>/dev/null
+# the expected speeds, computed here: d_c of the train, f1 coupled = first mode of `modes`,
+# f1 rigid = pi / (2 L^2) sqrt(EI / rhoA) with rhoA = bridge.rhoA - rail.sleeper_mass (eq. 46)
+read -r fc frig dc < <(python3 - <<'PY'
+import json, math
+m = json.load(open("modes.json")); i = json.load(open("info.json"))
+p = i["parameters"]
+num = lambda k: float(p[k]["value"] if isinstance(p[k], dict) else p[k])
+L, EI, rhoA = num("bridge.L"), num("bridge.EI"), num("bridge.rhoA") - num("rail.sleeper_mass")
+print("%.17g %.17g %.17g" % (m["modes"][0]["f_Hz"], math.pi / (2 * L * L) * math.sqrt(EI / rhoA), i["train"]["d_c_m"]))
+PY
+)
+check "markers: expected values computed (f1 coupled $fc, rigid $frig, d_c $dc)" '[ -n "$dc" ] && awk -v d="$dc" "BEGIN { exit !(d > 24 && d < 26) }"'
+if command -v gnuplot >/dev/null; then
+  "$B" spectrum $A --dumb --quantity acc >mk.out 2>mk.err || fail "markers: exit $? ($(cat mk.err))"
+  for i in 2 3 4; do
+    v=$(awk -v f="$fc" -v d="$dc" -v i=$i 'BEGIN { printf "%.1f", d * f / i }')
+    check "markers: coupled v$i = d_c f1/$i = $v m/s marked" "grep -q 'v$i = $v m/s' mk.out"
+  done
+  check "markers: the legend names the coupled f1" "grep -q \"f1 = $(awk -v f=$fc 'BEGIN{printf "%.2f", f}') Hz coupled\" mk.out"
+  "$B" spectrum $A --dumb --quantity acc --markers rigid >mr.out 2>mr.err || fail "markers rigid: exit $?"
+  for i in 2 3 4; do
+    v=$(awk -v f="$frig" -v d="$dc" -v i=$i 'BEGIN { printf "%.1f", d * f / i }')
+    check "markers rigid: v$i = d_c f_rigid/$i = $v m/s (eq. 46) marked" "grep -q 'v$i = $v m/s' mr.out"
+  done
+  check "markers rigid: the legend names the rigid f1" "grep -q \"f1 = $(awk -v f=$frig 'BEGIN{printf "%.2f", f}') Hz rigid\" mr.out"
+  check "markers: coupled and rigid differ here (6.79 vs 6.75 Hz)" '! cmp -s mk.out mr.out'
+  "$B" spectrum $A --dumb --units kmh --markers rigid >mkh.out 2>/dev/null
+  v=$(awk -v f="$frig" -v d="$dc" 'BEGIN { printf "%.1f", 3.6 * d * f / 3 }')
+  check "markers: in km/h with --units kmh ($v)" "grep -q 'v3 = $v km/h' mkh.out"
+  "$B" spectrum $A --dumb --markers none >mn.out 2>/dev/null
+  check "markers none: no markers, no legend entry" '! grep -q "resonance v_i" mn.out && ! grep -q "v3 = " mn.out'
+  "$B" spectrum paper-application --approach 2 --speeds 50,60 --vary ballast.kx=x1,10 --dumb >mv.out 2>mv.err
+  check "markers: --vary kx moves the coupled f1: no markers, said why" \
+    '! grep -q "resonance v_i" mv.out && grep -q "no resonance markers: f1 (coupled) differs" mv.err'
+  "$B" spectrum paper-application --approach 2 --speeds 50,60 --vary ballast.kx=x1,10 --dumb --markers rigid >mvr.out 2>/dev/null
+  v=$(awk -v f="$frig" -v d="$dc" 'BEGIN { printf "%.1f", d * f / 3 }')
+  check "markers: --vary kx with --markers rigid keeps eq. (46)'s v3 = $v" "grep -q 'v3 = $v m/s' mvr.out"
+fi
+"$B" spectrum $A --dumb --markers paper >mb.out 2>mb.err
+rc=$?
+check "markers: a bad value exits 2 naming the option, value and choices" \
+  '[ $rc -eq 2 ] && grep -q "\-\-markers: .paper. is not a choice" mb.err && grep -q "coupled" mb.err && grep -q "rigid" mb.err && grep -q "none" mb.err && [ ! -s mb.out ]'
+"$B" spectrum $V --set irregularity.kind=psd --seeds 1:2 --speeds 60 --markers 3 >/dev/null 2>msb.err
+rc=$?
+check "markers: a bad value with --seeds exits 2" '[ $rc -eq 2 ] && grep -q "\-\-markers: .3. is not a choice" msb.err'
+"$B" spectrum $V --help >mh.out 2>&1
+check "spectrum --help lists --markers" 'grep -q -- "--markers" mh.out && grep -q "coupled" mh.out'
 
 # --- --seeds: fractiles of the filtered acceleration, checked against the per-seed CSV ---
 IRR="--set irregularity.kind=psd --seeds 1:3 --speeds 60"

@@ -75,6 +75,7 @@ static void test_io(void **state) { (void)state; run_ok("io.lua"); }
 static void test_regression(void **state) { (void)state; run_ok("regression.lua"); }
 static void test_en_check(void **state) { (void)state; run_ok("en_check.lua"); }
 static void test_verify(void **state) { (void)state; run_ok("verify.lua"); }
+static void test_resonance(void **state) { (void)state; run_ok("resonance.lua"); }
 
 static void test_args(void **state) {
   (void)state;
@@ -215,6 +216,7 @@ int main(void) {
     cmocka_unit_test(test_io),
     cmocka_unit_test(test_regression),
     cmocka_unit_test(test_en_check),
+    cmocka_unit_test(test_resonance),
     cmocka_unit_test(test_verify),
     cmocka_unit_test(test_script_errors),
     cmocka_unit_test(test_interrupt_loop),

@@ -41,6 +41,7 @@ typedef struct bl_plot {
   bl_key_pos key;         /* legend placement */
   /* optional: labelled points (e.g. the peak), drawn as a symbol with its text */
   int nmarks; const double *mark_x, *mark_y; const char *const *mark_labels;
+  const char *vmark_key;  /* legend entry for the vertical lines (e.g. which f1), or NULL */
 } bl_plot;
 
 /* Series colours: twelve distinct ones, in order; series 13 and later

@@ -1,6 +1,7 @@
 /* cli_plot.c - spectrum plots: one series per spectrum (accelerations raw
  * and filtered for a single spectrum), resonance speeds of eq. (45) as
- * vertical markers and the EN 1990 A2 limit for ballasted decks. */
+ * vertical markers (with the coupled or the rigid f1, --markers) and the
+ * EN 1990 A2 limit for ballasted decks. */
 #include "cli_plot.h"
 
 #include <math.h>
@@ -41,21 +42,39 @@ double cli_row_value(const bl_spectrum_row *row, cli_quantity q) {
   }
 }
 
-int cli_resonance_marks(const bl_info *info, double scale, double *x, char (*text)[16], const char **labels,
-                        int max) {
+int cli_markers(const cli_args *a, bl_res_basis *out) {
+  const char *s = cli_str(a, "markers");
+  *out = BL_RES_COUPLED;
+  if (s && bl_res_basis_parse(s, out) != 0)
+    return cli_usage("--markers: '%s' is not a choice of resonance markers (allowed: coupled = f1 of the "
+                     "track-bridge system as `ballast modes`, rigid = bridge alone of eq. 46, none)", s);
+  return 0;
+}
+
+void cli_resonance(const bl_model *m, bl_approach ap, bl_res_basis b, bl_resonance *out) {
+  bl_error err;
+  bl_error_clear(&err);
+  if (bl_resonance_compute(m, ap, b, out, &err) != 0) {
+    fprintf(stderr, "warning: no resonance markers in the plot: %s\n", err.msg);
+    bl_resonance_fill(out, BL_RES_NONE, "none", 0, 0);
+  }
+}
+
+int cli_resonance_marks(const bl_resonance *res, double scale, double *x, char (*text)[32], const char **labels,
+                        int max, char *key, size_t keylen) {
   int n = 0;
-  for (int mode = 0; info && mode < info->nmodes && mode < 2; mode++)
-    for (int i = 0; i < 4 && n < max; i++) {
-      x[n] = scale * info->v_res[mode][i];
-      snprintf(text[n], 16, "v%d,%d", mode + 1, i + 1); /* v_i^(m) of eq. (45) */
-      labels[n] = text[n];
-      n++;
-    }
+  if (key && keylen) key[0] = '\0';
+  for (int i = 0; res && i < res->n && n < max; i++, n++) {
+    x[n] = scale * res->v[i]; /* v_i = d_c f1 / i, eq. (45) */
+    bl_resonance_label(res, i, scale, text[n], sizeof text[n]);
+    labels[n] = text[n];
+  }
+  if (n > 0 && key) bl_resonance_key(res, key, keylen);
   return n;
 }
 
 int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char *const *labels,
-                     int n, cli_quantity q, const bl_info *info, const char *png, int dumb, int kmh) {
+                     int n, cli_quantity q, const bl_resonance *res, const char *png, int dumb, int kmh) {
   if (!png && !dumb) return 0;
   if (!bl_gnuplot_available()) {
     fprintf(stderr, "ballast: gnuplot not found on PATH (install gnuplot-nox); no plot drawn\n");
@@ -96,10 +115,10 @@ int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char
       ser[k] = (bl_series){.label = lab[k], .n = np, .x = x, .y = y};
     }
   }
-  double vm[16];
-  char vml[16][16];
-  const char *vmlp[16];
-  int nvm = cli_resonance_marks(info, vs, vm, vml, vmlp, 16);
+  double vm[BL_RES_SPEEDS];
+  char vml[BL_RES_SPEEDS][32], vkey[160];
+  const char *vmlp[BL_RES_SPEEDS];
+  int nvm = cli_resonance_marks(res, vs, vm, vml, vmlp, BL_RES_SPEEDS, vkey, sizeof vkey);
   static const char *const ylabels[3] = {"max |w_b| [mm]", "max |a_b| [m/s^2]", "max |w_b,rel| [mm]"};
   /* the peak of all curves, marked with its value and speed */
   double px = NAN, py = -INFINITY;
@@ -112,7 +131,7 @@ int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char
   snprintf(plab, sizeof plab, "peak %.3g %s at %.4g %s", py, units[q], px, kmh ? "km/h" : "m/s");
   bl_plot p = {.title = title, .xlabel = kmh ? "train speed v [km/h]" : "train speed v [m/s]", .ylabel = ylabels[q],
                .nseries = k, .series = ser, .nvmarks = nvm, .vmarks = vm, .vmark_labels = vmlp,
-               .has_hline = q == CLI_Q_ACC, .hline = EN1990_ACC_LIMIT_BALLASTED,
+               .vmark_key = nvm > 0 ? vkey : NULL, .has_hline = q == CLI_Q_ACC, .hline = EN1990_ACC_LIMIT_BALLASTED,
                .hline_label = "EN 1990 A2 limit 3.5 m/s^2 (ballasted)",
                .key = k > 4 ? BL_KEY_BELOW_COLUMNS : BL_KEY_BELOW,
                .nmarks = isfinite(px) ? 1 : 0, .mark_x = &px, .mark_y = &py, .mark_labels = plabp};

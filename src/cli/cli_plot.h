@@ -3,6 +3,19 @@
 #define BALLAST_CLI_PLOT_H
 
 #include "ballast/ballast.h"
+#include "ballast/info.h"
+#include "cli_common.h"
+
+/* --markers coupled|rigid|none of the spectrum plots. */
+#define CLI_OPT_MARKERS                                                                           \
+  {"markers", "WHICH", "resonance-speed markers v_i = d_c f1/i (eq. 45) in plots: coupled (f1 of the "  \
+                       "track-bridge system, as `ballast modes`; default), rigid (bridge alone, eq. 46, "  \
+                       "as in the paper) or none", 0}
+/* The --markers value (default coupled); 2 after a message for a bad one. */
+int cli_markers(const cli_args *a, bl_res_basis *out);
+/* The resonance speeds of model m solved with approach ap for the markers;
+ * on failure a warning and no markers (the plot is still drawn). */
+void cli_resonance(const bl_model *m, bl_approach ap, bl_res_basis b, bl_resonance *out);
 
 typedef enum { CLI_Q_DISP = 0, CLI_Q_ACC = 1, CLI_Q_REL = 2 } cli_quantity;
 int cli_parse_quantity(const char *s, cli_quantity *q);
@@ -13,11 +26,13 @@ int cli_parse_quantity(const char *s, cli_quantity *q);
  * as one curve when they coincide).  kmh: speed axis in km/h.  png: file name or NULL; dumb: text plot on stdout.  Returns 0 or
  * an exit status after printing one line. */
 int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char *const *labels,
-                     int n, cli_quantity q, const bl_info *info, const char *png, int dumb, int kmh);
-/* Vertical markers at the resonance speeds v_i^(m) = f_m d_c / i of eq.
- * (45), modes 1 and 2, i = 1..4, labelled "vM,I"; x in the speed unit
- * scale (1: m/s, 3.6: km/h).  Returns the count (at most max). */
-int cli_resonance_marks(const bl_info *info, double scale, double *x, char (*text)[16], const char **labels, int max);
+                     int n, cli_quantity q, const bl_resonance *res, const char *png, int dumb, int kmh);
+/* Vertical markers at the resonance speeds v_i = d_c f1 / i of eq. (45),
+ * i = 1..4, labelled "v3 = 56.1 m/s", x in the speed unit scale (1: m/s,
+ * 3.6: km/h), and the legend entry naming f1 into key.  res may be NULL.
+ * Returns the count (at most max). */
+int cli_resonance_marks(const bl_resonance *res, double scale, double *x, char (*text)[32], const char **labels,
+                        int max, char *key, size_t keylen);
 /* The plotted value of a row: max |w_b| or |w_b,rel| in mm, the filtered
  * max |a_b| in m/s^2 (the quantity EN 1990 A2 limits). */
 double cli_row_value(const bl_spectrum_row *row, cli_quantity q);

@@ -38,6 +38,7 @@ static const cli_opt seeds_opts[] = {
     {"dumb", NULL, "text plot of the envelope band on stdout", 0},
     {"quantity", "Q", "plotted quantity: disp (max |w_b| in mm), acc (filtered max |a_b| in "
                       "m/s^2), rel (max |w_b,rel| in mm); default disp", 0},
+    CLI_OPT_MARKERS,
     {NULL, NULL, NULL, 0}};
 
 static const cli_cmd seeds_cmd = {
@@ -141,7 +142,7 @@ static void warn_fractiles(const double *frac, int nfrac, int nseeds) {
 /* Envelope band min..max over the seeds around the mean, and one line per
  * fractile. */
 static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat *st,
-                     const int *complete, cli_quantity cq, const bl_spectrum *smooth, const bl_info *info,
+                     const int *complete, cli_quantity cq, const bl_spectrum *smooth, const bl_resonance *res,
                      const char *png, int dumb) {
   if (!png && !dumb) return 0;
   if (!bl_gnuplot_available()) {
@@ -189,10 +190,10 @@ static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat 
     ns++;
   }
   /* resonance speeds of eq. (45), labelled as in the other spectrum plots */
-  double vm[8];
-  char vml[8][16];
-  const char *vmlp[8];
-  int nvm = cli_resonance_marks(info, 1, vm, vml, vmlp, 8);
+  double vm[BL_RES_SPEEDS];
+  char vml[BL_RES_SPEEDS][32], vkey[160];
+  const char *vmlp[BL_RES_SPEEDS];
+  int nvm = cli_resonance_marks(res, 1, vm, vml, vmlp, BL_RES_SPEEDS, vkey, sizeof vkey);
   char ylabel[96];
   if (q == BL_MC_AF)
     snprintf(ylabel, sizeof ylabel, "max |a_b| filtered %.1f Hz [m/s^2]", r->sets[0].cutoff_Hz);
@@ -201,7 +202,7 @@ static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat 
   bl_plot p = {.title = title, .xlabel = "train speed v [m/s]", .ylabel = ylabel, .nseries = ns,
                .series = ser, .has_hline = q == BL_MC_AF, .hline = 3.5,
                .hline_label = "EN 1990 A2 limit 3.5 m/s^2 (ballasted)", .nvmarks = nvm, .vmarks = vm,
-               .vmark_labels = vmlp};
+               .vmark_labels = vmlp, .vmark_key = nvm > 0 ? vkey : NULL};
   bl_error err;
   bl_error_clear(&err);
   int rc = 0;
@@ -222,6 +223,8 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
   if ((rc = parse_fractiles(cli_str(&a, "fractiles"), frac, &nfrac))) return rc;
   cli_quantity cq;
   if ((rc = cli_parse_quantity(cli_str(&a, "quantity"), &cq))) return rc;
+  bl_res_basis markers;
+  if ((rc = cli_markers(&a, &markers))) return rc;
   double cutoff = 0;
   if ((rc = cli_positive(&a, "accel-cutoff", "Hz", &cutoff))) return rc;
   int threads = 0, npoints = 0;
@@ -335,10 +338,9 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
       bl_model_free(&ms);
     }
     if (!have_smooth) fprintf(stderr, "warning: no smooth-track curve in the plot: %s\n", err.msg);
-    bl_info info;
-    int have_info = bl_info_compute(&cm.m, &info, NULL) == 0;
-    int prc = plot_band(title, &r, st, complete, cq, have_smooth ? &smooth : NULL, have_info ? &info : NULL, png,
-                        dumb);
+    bl_resonance res;
+    cli_resonance(&cm.m, app ? app : cm.m.solver.approach, markers, &res);
+    int prc = plot_band(title, &r, st, complete, cq, have_smooth ? &smooth : NULL, &res, png, dumb);
     bl_spectrum_free(&smooth);
     if (prc) out_status = prc;
   }

@@ -3,6 +3,7 @@
  * speeds in parallel inside bl_spectrum_run.  On Ctrl-C the speeds already
  * done are written to every requested output and the exit status is 130.
  * Also the default job of `ballast` without arguments off a terminal. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,6 +36,7 @@ static const cli_opt spectrum_opts[] = {
     {"dumb", NULL, "text plot on stdout (terminal size, or 100x30 characters)", 0},
     {"quantity", "Q", "plotted quantity: disp (max |w_b| in mm), acc (max |a_b| in m/s^2, raw "
                       "and filtered), rel (max |w_b,rel| of eq. 49 in mm); default disp", 0},
+    CLI_OPT_MARKERS,
     {"seeds", "A:B", "one spectrum per irregularity seed A..B with mean, deviation and "
                     "fractiles per speed (over MPI ranks under mpirun); `spectrum MODEL --seeds A:B "
                     "--help` lists its options", 0},
@@ -156,6 +158,8 @@ int bl_cmd_spectrum(int argc, char **argv) {
   /* options that need no model first, so usage errors come before loading */
   cli_quantity q;
   if ((rc = cli_parse_quantity(cli_str(&a, "quantity"), &q))) return rc;
+  bl_res_basis markers;
+  if ((rc = cli_markers(&a, &markers))) return rc;
   double cutoff = 0;
   if ((rc = cli_positive(&a, "accel-cutoff", "Hz", &cutoff))) return rc;
   int threads = 0, npoints = 0;
@@ -324,9 +328,23 @@ int bl_cmd_spectrum(int argc, char **argv) {
   if ((png || dumb) && ndone == 0) {
     fprintf(stderr, "ballast: no speed computed, no plot drawn\n");
   } else if (png || dumb) {
-    bl_info info;
-    memset(&info, 0, sizeof info);
-    int have_info = bl_info_compute(&cm.m, &info, NULL) == 0 && !vary; /* resonance speeds move with --vary */
+    /* resonance markers of eq. (45) from the f1 of the plotted model
+     * (--markers): of the first interaction approach, else the bridge
+     * alone; with --vary only when every value gives the same speeds */
+    bl_approach mark_app = app[0];
+    for (int i = 0; i < napp; i++)
+      if (app[i] != BL_APPROACH_BRIDGE) { mark_app = app[i]; break; }
+    bl_resonance res;
+    cli_resonance(vary ? &vm[0] : &cm.m, mark_app, markers, &res);
+    for (int i = 1; vary && i < nrun && res.n > 0; i++) {
+      bl_resonance ri;
+      cli_resonance(&vm[i], mark_app, markers, &ri);
+      if (!(fabs(ri.f1_Hz - res.f1_Hz) <= 1e-9 * res.f1_Hz && ri.d_c == res.d_c)) {
+        fprintf(stderr, "note: no resonance markers: f1 (%s) differs between the --vary values "
+                        "(%.4g and %.4g Hz); --markers rigid draws eq. (46)'s\n", res.what, res.f1_Hz, ri.f1_Hz);
+        res.n = 0;
+      }
+    }
     static const char *const qname[3] = {"displacement", "acceleration", "relative displacement"};
     char title[640];
     if (vary)
@@ -335,7 +353,7 @@ int bl_cmd_spectrum(int argc, char **argv) {
     else
       snprintf(title, sizeof title, "%s: %s spectrum%s%s", cm.name, qname[q], nrun == 1 ? ", " : "",
                nrun == 1 ? cli_approach_name(app[0]) : "");
-    int prc = cli_plot_spectra(title, sps, labp, nrun, q, have_info ? &info : NULL, png, dumb, kmh);
+    int prc = cli_plot_spectra(title, sps, labp, nrun, q, &res, png, dumb, kmh);
     if (prc && !out_status) out_status = prc;
   }
   /* the summary goes where no data go */

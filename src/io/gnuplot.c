@@ -141,6 +141,12 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
   for (int s = 0; s < nser; s++) i_ser[s] = str_add(&t, p->series[s].label);
   for (int v = 0; v < nvm; v++)
     i_vm[v] = p->vmark_labels && p->vmark_labels[v] ? str_add(&t, p->vmark_labels[v]) : 0;
+  double xmin, xmax, ymax;
+  int nonneg = range_of(p, &xmin, &xmax, &ymax);
+  /* the markers' legend entry, when a marker is inside the plotted range */
+  int vm_in = 0;
+  for (int v = 0; v < nvm && isfinite(xmin) && xmax > xmin; v++) vm_in += p->vmarks[v] >= xmin && p->vmarks[v] <= xmax;
+  int i_vk = p->vmark_key && vm_in > 0 ? str_add(&t, p->vmark_key) : 0;
   char eod[32];
   choose_eod(&t, eod, sizeof eod);
 
@@ -184,8 +190,18 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
   if (png && (p->key == BL_KEY_BELOW || p->key == BL_KEY_BELOW_COLUMNS)) {
     /* room under the x label for the legend, which gnuplot would
      * otherwise draw over it */
-    int entries = nser + (p->has_hline ? 1 : 0);
-    int rows = p->key == BL_KEY_BELOW_COLUMNS ? (entries + 1) / 2 : entries;
+    int entries = nser + (p->has_hline ? 1 : 0) + (i_vk ? 1 : 0);
+    int rows = entries;
+    if (p->key == BL_KEY_BELOW_COLUMNS) {
+      /* two columns when two of the widest entries fit side by side (sans
+       * 10: about 7 px a character, 80 px of line sample and gap) */
+      size_t wide = p->has_hline && p->hline_label ? strlen(p->hline_label) : 0;
+      for (int s = 0; s < nser; s++)
+        if (p->series[s].label && strlen(p->series[s].label) > wide) wide = strlen(p->series[s].label);
+      if (i_vk && strlen(p->vmark_key) > wide) wide = strlen(p->vmark_key);
+      int width = p->width > 0 ? p->width : 1000;
+      if (2 * (7 * (double)wide + 80) < width) rows = (entries + 1) / 2;
+    }
     if (p->key == BL_KEY_BELOW_COLUMNS) fprintf(f, "set key maxrows %d\n", rows);
     fprintf(f, "set bmargin %d\n", (rows < 30 ? rows : 30) + 4);
   }
@@ -194,12 +210,12 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
             p->x2_factor);
     if (i_x2) fprintf(f, "set x2label $S[%d]\n", i_x2);
   }
-  double xmin, xmax, ymax;
-  int nonneg = range_of(p, &xmin, &xmax, &ymax);
-  if (nonneg && p->has_hline && isfinite(p->hline) && p->hline > 0) {
-    /* keep a limit line off the top border, where it would be invisible */
-    double top = 1.1 * (ymax > p->hline ? ymax : p->hline);
-    fprintf(f, "set yrange [0:%.17g]\n", top);
+  double top = ymax;
+  if (p->has_hline && isfinite(p->hline) && p->hline > top) top = p->hline;
+  if (nonneg && top > 0 && ((p->has_hline && isfinite(p->hline) && p->hline > 0) || nmk > 0 || vm_in > 0)) {
+    /* keep a limit line off the top border, where it would be invisible,
+     * and a marked peak below the markers' labels in the top row */
+    fprintf(f, "set yrange [0:%.17g]\n", (nmk > 0 || vm_in > 0 ? 1.18 : 1.1) * top);
   } else if (nonneg) {
     fputs("set yrange [0:*]\n", f); /* peaks and magnitudes start at zero */
   }
@@ -211,8 +227,11 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
       /* 0.98: the dumb terminal rounds a line to graph 1 onto the row above */
       fprintf(f, "set arrow from %.17g, graph 0 to %.17g, graph 0.98 nohead dt 3 lc rgb 'gray40'\n",
               x, x);
+      /* the text beside the line, on its left near the right border */
+      int left = x > xmin + 0.8 * (xmax - xmin);
       if (i_vm[v])
-        fprintf(f, "set label $S[%d] at %.17g, graph 0.96 left offset character 2,0 font ',8'\n", i_vm[v], x);
+        fprintf(f, "set label $S[%d] at %.17g, graph 0.96 %s font ',8'\n", i_vm[v], x,
+                left ? "right offset character -1,0" : "left offset character 2,0");
     }
   }
   for (int k = 0; k < nmk; k++) {
@@ -242,6 +261,10 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
   if (p->has_hline && isfinite(p->hline))
     fprintf(f, "%s%.17g with lines dt 2 lw 1.5 lc rgb 'red' title $S[%d]", first ? "" : ", ",
             p->hline, i_h);
+  /* the markers' legend entry: a sample of their dotted grey line; in text
+   * the '|' the dumb terminal draws them with */
+  if (i_vk && png) fprintf(f, "%sNaN with lines dt 3 lc rgb 'gray40' title $S[%d]", first ? "" : ", ", i_vk);
+  else if (i_vk) fprintf(f, "%sNaN with points pt '|' title $S[%d]", first ? "" : ", ", i_vk);
   fputs("\n", f);
   if (i_out) fputs("unset output\n", f);
   if (fclose(f) != 0) {

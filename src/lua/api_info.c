@@ -95,7 +95,65 @@ static int api_modes(lua_State *L) {
   return 1;
 }
 
+void bl_api_resonance(lua_State *L, const bl_model *m, bl_approach a, const char *markers, int arg,
+                      bl_resonance *out) {
+  bl_res_basis b = BL_RES_COUPLED;
+  if (markers && bl_res_basis_parse(markers, &b) != 0)
+    luaL_argerror(L, arg, lua_pushfstring(L, "field 'markers': '%s' is not a choice of resonance markers (allowed: "
+                                             "coupled = f1 of the track-bridge system as ballast.modes, rigid = "
+                                             "bridge alone of eq. 46, none)", markers));
+  bl_api_check_interrupt(L);
+  bl_error err;
+  bl_error_clear(&err);
+  if (bl_resonance_compute(m, a, b, out, &err)) bl_api_raise(L, &err);
+}
+
+/* ballast.resonance(m [, {markers = "coupled"|"rigid"|"none", approach = A}])
+ * -> { markers=, what=, f1_Hz=, d_c=, v = {v1..v4}, key=, marks = {{x=, label=}...} }:
+ * the resonance speeds of eq. (45) v_i = d_c f1 / i as the plots mark
+ * them (marks goes straight into ballast.plot's vmarks). */
+static int api_resonance(lua_State *L) {
+  const bl_model *m = bl_api_ready_model(L, 1);
+  const char *markers = NULL;
+  int opt = lua_istable(L, 2) ? 2 : 0;
+  if (opt) {
+    static const char *const keys[] = {"markers", "approach", NULL};
+    bl_api_opt_keys(L, opt, 2, keys);
+    bl_api_opt_string(L, opt, 2, "markers", &markers);
+  } else if (!lua_isnoneornil(L, 2)) {
+    markers = luaL_checkstring(L, 2);
+  }
+  bl_approach a = bl_api_opt_approach(L, m, opt, 2);
+  bl_resonance r;
+  bl_api_resonance(L, m, a, markers, 2, &r);
+  static const char *const NAMES[] = {"coupled", "rigid", "none"};
+  lua_newtable(L);
+  lua_pushstring(L, NAMES[r.basis]);
+  lua_setfield(L, -2, "markers");
+  lua_pushstring(L, r.what);
+  lua_setfield(L, -2, "what");
+  set_num(L, "f1_Hz", r.f1_Hz);
+  set_num(L, "d_c", r.d_c);
+  set_array(L, "v", r.v, r.n);
+  char buf[160];
+  bl_resonance_key(&r, buf, sizeof buf);
+  lua_pushstring(L, r.n > 0 ? buf : "");
+  lua_setfield(L, -2, "key");
+  lua_createtable(L, r.n, 0);
+  for (int i = 0; i < r.n; i++) {
+    lua_createtable(L, 0, 2);
+    set_num(L, "x", r.v[i]);
+    bl_resonance_label(&r, i, 1, buf, sizeof buf);
+    lua_pushstring(L, buf);
+    lua_setfield(L, -2, "label");
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "marks");
+  return 1;
+}
+
 void bl_api_info_register(lua_State *L) {
-  static const luaL_Reg funcs[] = {{"info", api_info}, {"modes", api_modes}, {NULL, NULL}};
+  static const luaL_Reg funcs[] = {{"info", api_info}, {"modes", api_modes}, {"resonance", api_resonance},
+                                   {NULL, NULL}};
   luaL_setfuncs(L, funcs, 0);
 }

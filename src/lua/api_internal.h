@@ -67,6 +67,12 @@ const bl_model *bl_api_ready_model(lua_State *L, int arg);
 /* Parse an approach option (1, 2, "1", "2", "fe", "bridge" or a solver.approach
  * name) at stack index idx; raises naming argument `arg` and field `field`. */
 bl_approach bl_api_to_approach(lua_State *L, int idx, int arg, const char *field);
+/* The resonance speeds of eq. (45) of model m for the plot markers;
+ * markers: "coupled" (NULL: the default), "rigid" or "none"; raises naming
+ * argument `arg` and field 'markers' for another value (api_info.c). */
+struct bl_resonance;
+void bl_api_resonance(lua_State *L, const bl_model *m, bl_approach a, const char *markers, int arg,
+                      struct bl_resonance *out);
 
 /* Results (api_results.c: shared helpers; api_history.c, api_spectrum.c,
  * api_table.c), plots (api_plot.c), plugins (api_plugins.c). */

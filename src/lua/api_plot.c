@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "ballast/info.h"
 #include "ballast/plot.h"
 #include "api_internal.h"
 
@@ -15,7 +16,12 @@ static const char *opt_label(lua_State *L, int t, const char *name) {
 
 /* ballast.plot{ series = { {label=, x=, y=, ylo=, yhi=, style=}, ... }, title=, xlabel=,
  *               ylabel=, png=path | dumb=true, vmarks={x... or {x=, label=}...},
+ *               vmarks_key=, resonance=MODEL, markers="coupled"|"rigid"|"none",
  *               hline= y or {y=, label=}, legend=, width=, height= }
+ * resonance: markers at the resonance speeds v_i = d_c f1 / i of eq. (45)
+ * of that model (in m/s), f1 as `markers` says (default coupled: the
+ * track-bridge system as ballast.modes; rigid: eq. 46), with a legend
+ * entry naming f1 (instead of vmarks); vmarks_key: legend entry of vmarks.
  * style: "lines", "dashed", "dotted", "points", "linespoints" (default:
  * lines, with point symbols in images of more than four series); legend:
  * "below" (default), "columns" (below, side by side), "right" (outside),
@@ -25,7 +31,8 @@ static const char *opt_label(lua_State *L, int t, const char *name) {
 static int api_plot(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   static const char *const keys[] = {"series", "title", "xlabel", "ylabel", "png", "dumb", "vmarks",
-                                     "hline", "width", "height", "quiet", "legend", NULL};
+                                     "hline", "width", "height", "quiet", "legend", "vmarks_key", "resonance",
+                                     "markers", NULL};
   bl_api_opt_keys(L, 1, 1, keys);
   bl_plot pl;
   memset(&pl, 0, sizeof pl);
@@ -122,6 +129,32 @@ static int api_plot(lua_State *L) {
     pl.vmark_labels = vl;
   } else {
     lua_pop(L, 1);
+  }
+  pl.vmark_key = opt_label(L, 1, "vmarks_key");
+  /* resonance markers of a model, eq. (45) */
+  const char *markers = opt_label(L, 1, "markers");
+  if (lua_getfield(L, 1, "resonance") != LUA_TNIL) {
+    if (pl.nvmarks > 0) return luaL_argerror(L, 1, "give vmarks or resonance, not both");
+    const bl_model *m = bl_api_ready_model(L, lua_gettop(L));
+    struct {
+      bl_resonance r;
+      double x[BL_RES_SPEEDS];
+      char text[BL_RES_SPEEDS][32], key[160];
+      const char *lab[BL_RES_SPEEDS];
+    } *rm = lua_newuserdatauv(L, sizeof *rm, 0);
+    bl_api_resonance(L, m, m->solver.approach, markers, 1, &rm->r);
+    for (int i = 0; i < rm->r.n; i++) {
+      rm->x[i] = rm->r.v[i];
+      bl_resonance_label(&rm->r, i, 1, rm->text[i], sizeof rm->text[i]);
+      rm->lab[i] = rm->text[i];
+    }
+    bl_resonance_key(&rm->r, rm->key, sizeof rm->key);
+    pl.nvmarks = rm->r.n;
+    pl.vmarks = rm->x;
+    pl.vmark_labels = rm->lab;
+    pl.vmark_key = rm->r.n > 0 ? rm->key : NULL;
+  } else if (markers) {
+    return luaL_argerror(L, 1, "field 'markers' needs resonance = MODEL");
   }
   /* horizontal line: a number, or {y=, label=} */
   int ht = lua_getfield(L, 1, "hline");

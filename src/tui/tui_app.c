@@ -59,8 +59,11 @@ static void coupled_modes(tui_app *a, const bl_model *c) {
   }
   for (int i = 0; i < n; i++) a->fc_Hz[i] = f[i], a->zetac[i] = z[i];
   a->nc = n;
-  if (n > 0 && a->info_ok && a->info.d_c > 0)
-    for (int i = 0; i < 4; i++) a->v_res[i] = a->fc_Hz[0] * a->info.d_c / (i + 1);
+  if (n > 0 && a->info_ok && a->info.d_c > 0) {
+    bl_resonance r; /* the same v_i = d_c f1 / i as the CLI and Lua plots */
+    bl_resonance_fill(&r, BL_RES_COUPLED, "coupled", a->fc_Hz[0], a->info.d_c);
+    for (int i = 0; i < 4 && i < r.n; i++) a->v_res[i] = r.v[i];
+  }
 }
 
 void tui_app_model_changed(tui_app *a) {

@@ -125,6 +125,7 @@ check "edit cancelled, kx unchanged" "kx +1.04e\+07" 5
 keys r
 check "spectrum runs with progress" "(spectrum|preparing).*left|run #1" 30
 check "spectrum finished" "run #1: 3 speeds" 300
+check "the status names the solver as the title does" "run #1: 3 speeds \(Approach 2\)" 5
 check "the first legend says what it is" "#1 train=msd2" 5
 keys b
 check "baseline pinned" "run #1 pinned" 5
@@ -192,6 +193,9 @@ fi
 $T resize-window -t w -x 80 -y 24
 check "redrawn at 80x24 (footer)" "r run.*\\? help q quit" 10
 if screen | grep -q "ballast workbench"; then ok "title at 80x24"; else fail "title at 80x24"; fi
+# the title fits 80 columns: the words go, the run count at its end stays
+if screen | head -1 | grep -Eq "ballast workbench \| .* \| [0-9]+ runs? *$"; then ok "title at 80x24 ends with the run count"
+else fail "title at 80x24 cut: $(screen | head -1)"; fi
 $T resize-window -t w -x 132 -y 40
 check "redrawn at 132x40" "q quit" 10
 

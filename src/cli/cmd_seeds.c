@@ -321,7 +321,7 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
                                          "relative displacement"};
     char title[700];
     snprintf(title, sizeof title, "%s: %s over seeds %" PRIu64 "..%" PRIu64 ", %s", cm.name,
-             qname[cq], s0, s1, r.sets[0].solver);
+             qname[cq], s0, s1, cli_approach_name(cm.m.solver.approach)); /* "Approach 2", as the other plots */
     /* the smooth-track spectrum and the resonance speeds for reference */
     bl_spectrum smooth;
     memset(&smooth, 0, sizeof smooth);

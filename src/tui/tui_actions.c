@@ -7,6 +7,14 @@
 #include "plugins_internal.h"
 #include "tui_actions.h"
 
+/* "approach2" -> "Approach 2", as the title bar and the CLI name solvers */
+static void solver_text(const char *sv, char *out, size_t len) {
+  if (strncmp(sv, "approach", 8) == 0 && sv[8])
+    snprintf(out, len, "Approach %.8s", sv + 8);
+  else
+    snprintf(out, len, "%.32s", sv);
+}
+
 /* ---- runs ----------------------------------------------------------------- */
 
 void tui_start_job(tui_app *a, tui_job_kind kind) {
@@ -118,8 +126,12 @@ void tui_collect_job(tui_app *a) {
       tui_app_status(a, 0, "run #%d at %g m/s: max|w| %.3f mm, max|a| %.3f m/s^2 (filtered %.3f) at x = 0, L/2, L", last,
                      r->speed, r->peaks.w.value * 1e3, r->peaks.a.value, r->peaks.af.value);
     else
-      tui_app_status(a, 0, "run #%d: %d speeds (%s) in %.1f s; b pins it as the baseline", last, r->nrows,
-                     r->solver, a->run_ms * 1e-3);
+    {
+      char sv[40];
+      solver_text(r->solver, sv, sizeof sv);
+      tui_app_status(a, 0, "run #%d: %d speeds (%s) in %.1f s; b pins it as the baseline", last, r->nrows, sv,
+                     a->run_ms * 1e-3);
+    }
   }
 }
 
@@ -176,13 +188,19 @@ int tui_export_png(tui_app *a, const char *path, bl_error *err) {
     src = src ? src + 1 : a->model.source;
     int sl = (int)strlen(src);
     if (sl > 4 && strcmp(src + sl - 4, ".lua") == 0) sl -= 4;
-    /* "approach2" -> "Approach 2" */
-    const char *sv = vis[n - 1]->solver;
     char solver[40];
-    if (strncmp(sv, "approach", 8) == 0 && sv[8])
-      snprintf(solver, sizeof solver, "Approach %.8s", sv + 8);
-    else
-      snprintf(solver, sizeof solver, "%.32s", sv);
+    solver_text(vis[n - 1]->solver, solver, sizeof solver);
+    /* an image stands alone: the markers say their speeds and which f1
+     * (as the CLI and Lua plots: "v3 = 56.1 m/s", legend naming f1) */
+    for (int k = 0; k < pd.plot.nvmarks; k++) {
+      int i = 0;
+      if (sscanf(pd.mark_text[k], "v%d", &i) == 1 && i >= 1 && i <= a->res.n)
+        bl_resonance_label(&a->res, i - 1, 1, pd.mark_text[k], sizeof pd.mark_text[k]);
+    }
+    if (pd.plot.nvmarks > 0 && a->res.n > 0) {
+      bl_resonance_key(&a->res, pd.mark_key, sizeof pd.mark_key);
+      pd.plot.vmark_key = pd.mark_key;
+    }
     char t[sizeof pd.title];
     snprintf(t, sizeof t, "%.*s: %.60s, %s", sl > 40 ? 40 : sl, src[0] ? src : "model", pd.title, solver);
     pd.plot.xlabel = vis[0]->kind == TUI_RUN_HISTORY ? "time t [s]" : "train speed v [m/s]";

@@ -51,6 +51,7 @@ static void coupled_modes(tui_app *a, const bl_model *c) {
   a->nc = 0;
   a->nc_err[0] = '\0';
   for (int i = 0; i < 4; i++) a->v_res[i] = NAN;
+  bl_resonance_fill(&a->res, BL_RES_NONE, "none", 0, 0);
   double f[3], z[3];
   int n = 0;
   if (bl_solver_modes(c, 3, f, z, &n, &err) != 0) {
@@ -60,9 +61,9 @@ static void coupled_modes(tui_app *a, const bl_model *c) {
   for (int i = 0; i < n; i++) a->fc_Hz[i] = f[i], a->zetac[i] = z[i];
   a->nc = n;
   if (n > 0 && a->info_ok && a->info.d_c > 0) {
-    bl_resonance r; /* the same v_i = d_c f1 / i as the CLI and Lua plots */
-    bl_resonance_fill(&r, BL_RES_COUPLED, "coupled", a->fc_Hz[0], a->info.d_c);
-    for (int i = 0; i < 4 && i < r.n; i++) a->v_res[i] = r.v[i];
+    /* the same v_i = d_c f1 / i as the CLI and Lua plots */
+    bl_resonance_fill(&a->res, BL_RES_COUPLED, "coupled", a->fc_Hz[0], a->info.d_c);
+    for (int i = 0; i < 4 && i < a->res.n; i++) a->v_res[i] = a->res.v[i];
   }
 }
 

@@ -76,6 +76,7 @@ typedef struct tui_app {
   int nc;                      /* modes found (0: not available, see nc_err) */
   double fc_Hz[3], zetac[3];
   double v_res[4];             /* eq. (45) with the coupled f1: v_i = f1 d_c / i [m/s] */
+  bl_resonance res;            /* the same, with f1 and d_c for labels (info.h) */
   char nc_err[256];
   double derived_ms;           /* time of the last derived-values update [ms] */
   /* the model as loaded (sweep factors and first legends refer to it) */

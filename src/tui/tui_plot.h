@@ -32,7 +32,8 @@ typedef struct tui_plotdata {
   double *xy[TUI_PLOT_SERIES][2];   /* owned x and y of each series */
   double marks[TUI_PLOT_MARKS];
   const char *mark_labels[TUI_PLOT_MARKS];
-  char mark_text[TUI_PLOT_MARKS][16];
+  char mark_text[TUI_PLOT_MARKS][32];
+  char mark_key[160];               /* legend entry of the markers (PNG export) */
   char title[160], ylabel[64];
 } tui_plotdata;
 

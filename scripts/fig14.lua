@@ -19,7 +19,8 @@ for _, sl in ipairs({0, 500}) do
     cases[#cases + 1] = {
       tag = string.format("cob%g_sleeper%g", cob, sl),
       label = string.format("%s cob; %s sleeper mass", cob > 0 and "w." or "wo.", sl > 0 and "with" or "without"),
-      model = m:copy():set("ballast.cob", cob):set("rail.sleeper_mass", sl)}
+      model = m:copy():set("ballast.cob", cob):set("rail.sleeper_mass", sl),
+      style = cob > 0 and "dashed" or nil}  -- with cob dashed: told apart without colour
   end
 end
 local results = fig.run("fig14", cases, o)

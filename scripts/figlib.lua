@@ -150,16 +150,15 @@ function M.plot(name, title, results, o, panels)
   -- plots; the paper's figures use the rigid bridge f1 of eq. (46), so
   -- these scripts do too unless --markers coupled|none is given
   local markers = o.markers or "rigid"
-  local rm = results[1].case.model
-  local r1 = ballast.resonance(rm, markers)
+  local r1 = ballast.resonance(results[1].case.model, markers)
+  local key = #r1.marks > 0 and r1.key or nil
   for _, r in ipairs(results) do
-    -- one set of markers: only when every case has the same speeds (a kx
-    -- family moves the coupled f1, Sect. 5.4.1)
+    -- one set of markers for the figure: when the cases differ in f1 (a kx
+    -- family moves the coupled f1, Sect. 5.4.1; the sleeper mass moved to
+    -- the rail lightens the bridge of eq. 46) the legend says whose they are
     local ri = ballast.resonance(r.case.model, markers)
-    if math.abs(ri.f1_Hz - r1.f1_Hz) > 1e-9 * r1.f1_Hz or ri.d_c ~= r1.d_c then
-      io.stderr:write(string.format("[%s] no resonance markers: f1 (%s) differs between the cases (%.4g, %.4g Hz)\n",
-                                    name, markers, r1.f1_Hz, ri.f1_Hz))
-      markers = "none"
+    if key and (math.abs(ri.f1_Hz - r1.f1_Hz) > 1e-9 * r1.f1_Hz or ri.d_c ~= r1.d_c) then
+      key = key .. " (" .. results[1].case.label .. ")"
       break
     end
   end
@@ -168,15 +167,19 @@ function M.plot(name, title, results, o, panels)
     for _, r in ipairs(results) do
       if r.s.ndone > 0 then
         local scale = (p.key == "w" or p.key == "wrel") and 1e3 or 1
-        series[#series + 1] = {label = r.case.label, x = r.s:column("v"), y = scaled(r.s:column(p.key), scale)}
+        series[#series + 1] = {label = r.case.label, x = r.s:column("v"), y = scaled(r.s:column(p.key), scale),
+                               style = r.case.style}
       end
     end
     if #series > 0 then
       local png = string.format("%s/%s%s.png", o.out, name, p.file)
       -- acceleration panels: the EN 1990 A2 limit for ballasted decks
       local accel = p.key == "a" or p.key == "af"
+      -- the filtered panel names its cutoff (EN 1991-2 rule or the model's)
+      local ylabel = p.key == "af" and string.format("max |w_b''| filtered %.1f Hz [m/s^2]", results[1].s.cutoff_Hz)
+                     or p.ylabel
       ballast.plot{series = series, title = title .. " - " .. p.title, xlabel = "train speed v [m/s]",
-                   ylabel = p.ylabel, png = png, resonance = rm, markers = markers,
+                   ylabel = ylabel, png = png, vmarks = r1.marks, vmarks_key = key,
                    legend = #series > 4 and "columns" or "below",
                    hline = accel and {y = 3.5, label = "EN 1990 A2 limit 3.5 m/s^2 (ballasted)"} or nil}
       print("wrote " .. png)
@@ -240,7 +243,7 @@ function M.irregular_pair(name, path, sym, unit, title)
   for _, c in ipairs(M.family(m, path, {1, 10}, sym, unit)) do
     for _, a in ipairs(approaches) do
       cases[#cases + 1] = {tag = c.tag .. "_A" .. a, label = c.label .. ", Approach " .. a, model = c.model,
-                           approach = a}
+                           approach = a, style = a == 2 and "dashed" or nil}
     end
   end
   local results = M.run(name, cases, o)

@@ -115,10 +115,18 @@ ballast.write_csv(o.out .. "/kx-regression_paper.csv", {"w_lo_m", "v_lo", "w_hi_
 print(string.format("\npaper procedure: kx = %.4g N/m^2; self-consistent: kx = %.4g N/m^2 (%s after %d iterations)",
                     kx_paper, kx, converged and "converged" or "NOT converged", #hist))
 if ballast.have_gnuplot() and #hist > 0 then
+  -- kx in 10^6 N/m^2 on an axis around the values: the iteration moves kx
+  -- by about 2 %, invisible on an axis from 0
   local xs, ys = {}, {}
-  for i, r in ipairs(hist) do xs[i], ys[i] = r[1], r[2] end
-  xs[#xs + 1], ys[#ys + 1] = #hist + 1, kx
-  ballast.plot{series = {{label = "kx iterate", x = xs, y = ys}}, title = "self-consistent kx (Sect. 5.4.3 rule)",
-               xlabel = "iteration", ylabel = "kx [N/m^2]", png = o.out .. "/kx-regression.png",
-               hline = {y = kx_paper, label = "paper procedure"}}
+  for i, r in ipairs(hist) do xs[i], ys[i] = r[1], r[2] * 1e-6 end
+  xs[#xs + 1], ys[#ys + 1] = #hist + 1, kx * 1e-6
+  local lo, hi = math.min(kx_paper * 1e-6, table.unpack(ys)), math.max(kx_paper * 1e-6, table.unpack(ys))
+  local pad = math.max(0.25 * (hi - lo), 0.05)
+  ballast.plot{series = {{label = "kx of iteration i (eq. 47 with w_b0 of the spectrum computed with that kx)",
+                          x = xs, y = ys, style = "linespoints"}},
+               title = "self-consistent kx (Sect. 5.4.3 rule): kx <- kx(u0eq(w_b0(kx)))",
+               xlabel = "iteration i", ylabel = "kx [10^6 N/m^2]", png = o.out .. "/kx-regression.png",
+               yrange = {lo - pad, hi + pad},
+               hline = {y = kx_paper * 1e-6, label = string.format("paper procedure (one step): kx = %.2fe6 N/m^2",
+                                                                    kx_paper * 1e-6)}}
 end

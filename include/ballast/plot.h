@@ -42,6 +42,7 @@ typedef struct bl_plot {
   /* optional: labelled points (e.g. the peak), drawn as a symbol with its text */
   int nmarks; const double *mark_x, *mark_y; const char *const *mark_labels;
   const char *vmark_key;  /* legend entry for the vertical lines (e.g. which f1), or NULL */
+  int has_yrange; double ymin, ymax; /* a fixed y range instead of 0..auto or auto */
 } bl_plot;
 
 /* Series colours: twelve distinct ones, in order; series 13 and later

@@ -106,7 +106,7 @@ static int plot_case(const char *dir, const vcase *c, const vjob *const jb[3], d
       if (q == 0) snprintf(ylabel, sizeof ylabel, "w_b [mm]");
       else snprintf(ylabel, sizeof ylabel, "a_b low-pass %.1f Hz [m/s^2]", fc);
       snprintf(path, sizeof path, "%s/figures/verification/%s-%s-%s.png", dir, c->id, q == 0 ? "w" : "a", pfile[p]);
-      bl_plot pl = {title, "t [s]", ylabel, 3, ser, 2, vm, vml, 0, 0, NULL, 1000, 500, 0, NULL, BL_KEY_BELOW, 0, NULL, NULL, NULL, NULL};
+      bl_plot pl = {title, "t [s]", ylabel, 3, ser, 2, vm, vml, 0, 0, NULL, 1000, 500, 0, NULL, BL_KEY_BELOW, 0, NULL, NULL, NULL, NULL, 0, 0, 0};
       bl_error err;
       if (!rc && bl_plot_png(&pl, path, &err) != 0) {
         fprintf(stderr, "ballast: verify: %s\n", err.msg);

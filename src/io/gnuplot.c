@@ -212,7 +212,9 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
   }
   double top = ymax;
   if (p->has_hline && isfinite(p->hline) && p->hline > top) top = p->hline;
-  if (nonneg && top > 0 && ((p->has_hline && isfinite(p->hline) && p->hline > 0) || nmk > 0 || vm_in > 0)) {
+  if (p->has_yrange && isfinite(p->ymin) && isfinite(p->ymax) && p->ymax > p->ymin) {
+    fprintf(f, "set yrange [%.17g:%.17g]\n", p->ymin, p->ymax); /* the caller's */
+  } else if (nonneg && top > 0 && ((p->has_hline && isfinite(p->hline) && p->hline > 0) || nmk > 0 || vm_in > 0)) {
     /* keep a limit line off the top border, where it would be invisible,
      * and a marked peak below the markers' labels in the top row */
     fprintf(f, "set yrange [0:%.17g]\n", (nmk > 0 || vm_in > 0 ? 1.18 : 1.1) * top);

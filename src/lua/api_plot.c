@@ -1,6 +1,7 @@
 /* api_plot.c - ballast.plot{...}: one or several series through gnuplot
  * (plot.h), to a PNG file or as a text plot.  Every string and number goes
  * to plot.h, which passes them to gnuplot as data, never as commands. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,7 +18,7 @@ static const char *opt_label(lua_State *L, int t, const char *name) {
 /* ballast.plot{ series = { {label=, x=, y=, ylo=, yhi=, style=}, ... }, title=, xlabel=,
  *               ylabel=, png=path | dumb=true, vmarks={x... or {x=, label=}...},
  *               vmarks_key=, resonance=MODEL, markers="coupled"|"rigid"|"none",
- *               hline= y or {y=, label=}, legend=, width=, height= }
+ *               hline= y or {y=, label=}, legend=, width=, height=, yrange={lo, hi} }
  * resonance: markers at the resonance speeds v_i = d_c f1 / i of eq. (45)
  * of that model (in m/s), f1 as `markers` says (default coupled: the
  * track-bridge system as ballast.modes; rigid: eq. 46), with a legend
@@ -32,7 +33,7 @@ static int api_plot(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   static const char *const keys[] = {"series", "title", "xlabel", "ylabel", "png", "dumb", "vmarks",
                                      "hline", "width", "height", "quiet", "legend", "vmarks_key", "resonance",
-                                     "markers", NULL};
+                                     "markers", "yrange", NULL};
   bl_api_opt_keys(L, 1, 1, keys);
   bl_plot pl;
   memset(&pl, 0, sizeof pl);
@@ -156,6 +157,19 @@ static int api_plot(lua_State *L) {
   } else if (markers) {
     return luaL_argerror(L, 1, "field 'markers' needs resonance = MODEL");
   }
+  /* a fixed y range (default: from 0 for values >= 0, else automatic) */
+  if (lua_getfield(L, 1, "yrange") != LUA_TNIL) {
+    int yt = lua_gettop(L);
+    if (!lua_istable(L, yt) || luaL_len(L, yt) != 2 || lua_geti(L, yt, 1) != LUA_TNUMBER ||
+        lua_geti(L, yt, 2) != LUA_TNUMBER)
+      return luaL_argerror(L, 1, "field 'yrange': expected {lo, hi} (two numbers)");
+    pl.ymin = lua_tonumber(L, -2), pl.ymax = lua_tonumber(L, -1);
+    if (!(pl.ymax > pl.ymin) || !isfinite(pl.ymin) || !isfinite(pl.ymax))
+      return luaL_argerror(L, 1, "field 'yrange': expected finite lo < hi");
+    pl.has_yrange = 1;
+    lua_pop(L, 2);
+  }
+  lua_pop(L, 1);
   /* horizontal line: a number, or {y=, label=} */
   int ht = lua_getfield(L, 1, "hline");
   if (ht == LUA_TNUMBER) {

@@ -21,6 +21,11 @@ if ballast.have_gnuplot() then
   local png = os.tmpname() .. ".png"
   ballast.plot{series = {{label = "line", x = {1, 2, 3}, y = {1, 4, 9}}}, png = png, title = "t"}
   C.eq(C.read(png):sub(1, 4), "\137PNG", "PNG signature")
+  ballast.plot{series = {{label = "line", x = {1, 2, 3}, y = {27.3, 27.4, 27.8}}}, png = png, yrange = {27, 28}}
+  C.eq(C.read(png):sub(1, 4), "\137PNG", "PNG with a fixed y range")
+  C.raises({"field 'yrange': expected {lo, hi}"}, ballast.plot, {series = {{x = {1}, y = {1}}}, dumb = true, yrange = {1}})
+  C.raises({"field 'yrange': expected finite lo < hi"}, ballast.plot, {series = {{x = {1}, y = {1}}}, dumb = true,
+                                                                      yrange = {2, 1}})
   os.remove(png)
 else
   C.raises({"gnuplot"}, ballast.plot, {series = {{x = {1}, y = {1}}}, dumb = true})

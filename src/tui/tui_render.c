@@ -59,14 +59,18 @@ static void title_bar(tui_app *a, int W) {
   snprintf(t, sizeof t, " ballast workbench | %.200s%s | train %.60s | solver %s | %d run%s", src[0] ? src : "(new model)", a->ed.dirty ? " [modified]" : "", a->model.train.name[0] ? a->model.train.name : "-",
            sv, a->runs.n, a->runs.n == 1 ? "" : "s");
   if ((int)strlen(t) > W) {
-    /* narrow terminal (80 columns): the same facts without the words, so
-     * the run count at the end stays visible */
+    /* narrow terminal (80 columns): first the file extension goes, then
+     * the words "train" and "solver", so the run count at the end stays */
     char name[208];
     snprintf(name, sizeof name, "%.200s", src[0] ? src : "(new model)");
     char *ext = strstr(name, ".lua");
     if (ext && ext[4] == '\0') *ext = '\0';
-    snprintf(t, sizeof t, " ballast workbench | %s%s | %.60s | %s | %d run%s", name, a->ed.dirty ? " [modified]" : "",
-             a->model.train.name[0] ? a->model.train.name : "-", sv, a->runs.n, a->runs.n == 1 ? "" : "s");
+    const char *tn = a->model.train.name[0] ? a->model.train.name : "-";
+    snprintf(t, sizeof t, " ballast workbench | %s%s | train %.60s | solver %s | %d run%s", name,
+             a->ed.dirty ? " [modified]" : "", tn, sv, a->runs.n, a->runs.n == 1 ? "" : "s");
+    if ((int)strlen(t) > W)
+      snprintf(t, sizeof t, " ballast workbench | %s%s | %.60s | %s | %d run%s", name, a->ed.dirty ? " [modified]" : "",
+               tn, sv, a->runs.n, a->runs.n == 1 ? "" : "s");
   }
   attron(pair(C_TITLE) | A_BOLD);
   put(0, 0, W, t, 1);

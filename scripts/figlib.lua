@@ -56,7 +56,9 @@ function M.args(spec)
             "  --approach 1|2       solver (default: the figure's)\n" ..
             "  --speeds A:B:STEP    speed range in m/s, or a list v1,v2,... (default 10:90:0.5)\n" ..
             "  --threads N          threads for the spectra (default: all)\n" ..
-            "  --points N           evaluation points along the bridge (default 101)")
+            "  --points N           evaluation points along the bridge (default 101)\n" ..
+            "  --markers WHICH      resonance markers v_i = d_c f1/i (eq. 45): rigid (eq. 46, as in the\n" ..
+            "                       paper; default), coupled (track-bridge f1, ballast.modes) or none")
       for flag, help in pairs(spec.extra or {}) do print(string.format("  %-20s %s", flag, help)) end
       o.help = true
       return o
@@ -68,6 +70,12 @@ function M.args(spec)
     elseif f == "--speeds" then o.speeds = M.parse_speeds(value(f))
     elseif f == "--threads" then
       o.threads = tonumber(value(f)) or error("--threads: expected a number", 0)
+    elseif f == "--markers" then
+      local v = value(f)
+      if v ~= "coupled" and v ~= "rigid" and v ~= "none" then
+        error("--markers: '" .. v .. "' is not a choice (allowed: rigid, coupled, none)", 0)
+      end
+      o.markers = v
     elseif f == "--points" then
       o.points = tonumber(value(f)) or error("--points: expected a number", 0)
     elseif spec.extra and spec.extra[f] then
@@ -131,22 +139,6 @@ local function scaled(list, f)
   return out
 end
 
--- Resonance speeds of eq. (45) for mode 1 inside the plotted range, as markers.
-local function resonance_marks(m, results)
-  local info = ballast.info(m)
-  local lo, hi = math.huge, -math.huge
-  for _, r in ipairs(results) do
-    local v = r.s:column("v")
-    if #v > 0 then lo, hi = math.min(lo, v[1]), math.max(hi, v[#v]) end
-  end
-  local marks = {}
-  for i, v in ipairs(info.v_res[1] or {}) do
-    -- the labels of the CLI plots: v<mode>,<i> of eq. (45)
-    if v >= lo and v <= hi then marks[#marks + 1] = {x = v, label = string.format("v1,%d", i)} end
-  end
-  return marks
-end
-
 -- Panels a and b (and c: filtered acceleration) of a figure.
 -- panels: { {key = "w" | "wrel" | "a" | "af", file = "a", ylabel = ...}, ... }
 function M.plot(name, title, results, o, panels)
@@ -154,21 +146,41 @@ function M.plot(name, title, results, o, panels)
     io.stderr:write("gnuplot not found: no PNG written (CSV files are complete)\n")
     return
   end
-  local marks = resonance_marks(results[1].case.model, results)
+  -- resonance markers v_i = d_c f1 / i of eq. (45), labelled as in the CLI
+  -- plots; the paper's figures use the rigid bridge f1 of eq. (46), so
+  -- these scripts do too unless --markers coupled|none is given
+  local markers = o.markers or "rigid"
+  local r1 = ballast.resonance(results[1].case.model, markers)
+  local key = #r1.marks > 0 and r1.key or nil
+  for _, r in ipairs(results) do
+    -- one set of markers for the figure: when the cases differ in f1 (a kx
+    -- family moves the coupled f1, Sect. 5.4.1; the sleeper mass moved to
+    -- the rail lightens the bridge of eq. 46) the legend says whose they are
+    local ri = ballast.resonance(r.case.model, markers)
+    if key and (math.abs(ri.f1_Hz - r1.f1_Hz) > 1e-9 * r1.f1_Hz or ri.d_c ~= r1.d_c) then
+      key = key .. " (" .. results[1].case.label .. ")"
+      break
+    end
+  end
   for _, p in ipairs(panels) do
     local series = {}
     for _, r in ipairs(results) do
       if r.s.ndone > 0 then
         local scale = (p.key == "w" or p.key == "wrel") and 1e3 or 1
-        series[#series + 1] = {label = r.case.label, x = r.s:column("v"), y = scaled(r.s:column(p.key), scale)}
+        series[#series + 1] = {label = r.case.label, x = r.s:column("v"), y = scaled(r.s:column(p.key), scale),
+                               style = r.case.style}
       end
     end
     if #series > 0 then
       local png = string.format("%s/%s%s.png", o.out, name, p.file)
       -- acceleration panels: the EN 1990 A2 limit for ballasted decks
       local accel = p.key == "a" or p.key == "af"
+      -- the filtered panel names its cutoff (EN 1991-2 rule or the model's)
+      local ylabel = p.key == "af" and string.format("max |w_b''| filtered %.1f Hz [m/s^2]", results[1].s.cutoff_Hz)
+                     or p.ylabel
       ballast.plot{series = series, title = title .. " - " .. p.title, xlabel = "train speed v [m/s]",
-                   ylabel = p.ylabel, png = png, vmarks = marks, legend = #series > 4 and "columns" or "below",
+                   ylabel = ylabel, png = png, vmarks = r1.marks, vmarks_key = key,
+                   legend = #series > 4 and "columns" or "below",
                    hline = accel and {y = 3.5, label = "EN 1990 A2 limit 3.5 m/s^2 (ballasted)"} or nil}
       print("wrote " .. png)
     end
@@ -231,7 +243,7 @@ function M.irregular_pair(name, path, sym, unit, title)
   for _, c in ipairs(M.family(m, path, {1, 10}, sym, unit)) do
     for _, a in ipairs(approaches) do
       cases[#cases + 1] = {tag = c.tag .. "_A" .. a, label = c.label .. ", Approach " .. a, model = c.model,
-                           approach = a}
+                           approach = a, style = a == 2 and "dashed" or nil}
     end
   end
   local results = M.run(name, cases, o)

@@ -51,6 +51,7 @@ static void coupled_modes(tui_app *a, const bl_model *c) {
   a->nc = 0;
   a->nc_err[0] = '\0';
   for (int i = 0; i < 4; i++) a->v_res[i] = NAN;
+  bl_resonance_fill(&a->res, BL_RES_NONE, "none", 0, 0);
   double f[3], z[3];
   int n = 0;
   if (bl_solver_modes(c, 3, f, z, &n, &err) != 0) {
@@ -59,8 +60,11 @@ static void coupled_modes(tui_app *a, const bl_model *c) {
   }
   for (int i = 0; i < n; i++) a->fc_Hz[i] = f[i], a->zetac[i] = z[i];
   a->nc = n;
-  if (n > 0 && a->info_ok && a->info.d_c > 0)
-    for (int i = 0; i < 4; i++) a->v_res[i] = a->fc_Hz[0] * a->info.d_c / (i + 1);
+  if (n > 0 && a->info_ok && a->info.d_c > 0) {
+    /* the same v_i = d_c f1 / i as the CLI and Lua plots */
+    bl_resonance_fill(&a->res, BL_RES_COUPLED, "coupled", a->fc_Hz[0], a->info.d_c);
+    for (int i = 0; i < 4 && i < a->res.n; i++) a->v_res[i] = a->res.v[i];
+  }
 }
 
 void tui_app_model_changed(tui_app *a) {

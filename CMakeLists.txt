@@ -43,7 +43,7 @@ include(cmake/layers.cmake)
 file(GLOB DATA_SRC CONFIGURE_DEPENDS src/data/*.c)
 add_library(ballast_data OBJECT ${DATA_SRC})
 target_include_directories(ballast_data PUBLIC include PRIVATE src/data)
-target_link_libraries(ballast_data PUBLIC m)
+target_link_libraries(ballast_data PUBLIC m OpenMP::OpenMP_C)
 
 # physics: bridge, rail, soil, filter, modal engine, the solvers (Approach 1,
 # Approach 2, FE reference, bridge only) behind one interface

@@ -1,6 +1,7 @@
 /* test_irregularity.c - PSDs, seeded realisations, tabulation, taper and
  * data splines (paper Sect. 4; share/doc/model.md "Corresponding assumption"). */
 #include <complex.h>
+#include <omp.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -191,7 +192,10 @@ static void test_seed_reproducible(void **state) {
   bl_psd p;
   assert_int_equal(bl_psd_builtin("fra3", &p, NULL), BL_OK);
   bl_profile *a, *b, *c;
+  /* built on one thread and on three (the node runs in parallel): the same bits */
+  omp_set_num_threads(1);
   assert_int_equal(bl_profile_psd(&p, 123, 1.524, 304.8, 500, -30, 150, 5, &a, NULL), BL_OK);
+  omp_set_num_threads(3);
   assert_int_equal(bl_profile_psd(&p, 123, 1.524, 304.8, 500, -30, 150, 5, &b, NULL), BL_OK);
   assert_int_equal(bl_profile_psd(&p, 124, 1.524, 304.8, 500, -30, 150, 5, &c, NULL), BL_OK);
   double dmax = 0, rms = 0;

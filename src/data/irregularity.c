@@ -305,9 +305,15 @@ int bl_profile_psd(const bl_psd *psd, uint64_t seed, double lambda_min, double l
    * every 64 nodes and advanced by rotation in between, so rounding growth
    * stays near 1e-15. */
   enum { NB = 8 };
-  for (int i0 = 0; i0 < ncos; i0 += NB) {
-    const int nb = ncos - i0 < NB ? ncos - i0 : NB;
-    double amp[NB] = {0}, O[NB] = {0}, phi[NB] = {0}, cr[NB], sr[NB], c[NB] = {0}, sn[NB] = {0};
+  const int nblk = (ncos + NB - 1) / NB;
+  double *tab = calloc((size_t)nblk * 5 * NB, sizeof(double)); /* amp, O, phi, cos(O h), sin(O h) per block */
+  if (!tab) {
+    bl_profile_free(p);
+    return bl_error_set(err, BL_ENOMEM, "profile: out of memory for %d cosines", ncos);
+  }
+  for (int b = 0; b < nblk; b++) {
+    double *amp = tab + (size_t)b * 5 * NB, *O = amp + NB, *phi = O + NB, *cr = phi + NB, *sr = cr + NB;
+    const int i0 = b * NB, nb = ncos - i0 < NB ? ncos - i0 : NB;
     for (int q = 0; q < nb; q++) {
       const int i = i0 + q;
       const double a = Omin + i * dO;
@@ -319,32 +325,46 @@ int bl_profile_psd(const bl_psd *psd, uint64_t seed, double lambda_min, double l
       cr[q] = cos(O[q] * h);
       sr[q] = sin(O[q] * h);
     }
-    for (long j = 0; j <= nseg; j++) {
-      if ((j & 63) == 0) {
-        for (int q = 0; q < nb; q++) {
-          const double arg = O[q] * (double)j * h + phi[q];
-          c[q] = cos(arg);
-          sn[q] = sin(arg);
+  }
+  /* The nodes in runs of 64 (each run starts from exact cos/sin), the runs
+   * in parallel: every node sums the blocks in the same order as one
+   * thread would, so the table is the same to the bit for any thread count. */
+  const long nrun = nseg / 64 + 1;
+#pragma omp parallel for schedule(static)
+  for (long run = 0; run < nrun; run++) {
+    const long j0 = run * 64, j1 = j0 + 63 < nseg ? j0 + 63 : nseg;
+    for (int b = 0; b < nblk; b++) {
+      const double *amp = tab + (size_t)b * 5 * NB, *O = amp + NB, *phi = O + NB, *cr = phi + NB, *sr = cr + NB;
+      const int nb = ncos - b * NB < NB ? ncos - b * NB : NB;
+      double c[NB] = {0}, sn[NB] = {0};
+      for (long j = j0; j <= j1; j++) {
+        if (j == j0) {
+          for (int q = 0; q < nb; q++) {
+            const double arg = O[q] * (double)j * h + phi[q];
+            c[q] = cos(arg);
+            sn[q] = sin(arg);
+          }
+        } else {
+          for (int q = 0; q < NB; q++) {
+            const double cn = c[q] * cr[q] - sn[q] * sr[q];
+            sn[q] = sn[q] * cr[q] + c[q] * sr[q];
+            c[q] = cn;
+          }
         }
-      } else {
+        double v0 = 0.0, v1 = 0.0, v2 = 0.0;
         for (int q = 0; q < NB; q++) {
-          const double cn = c[q] * cr[q] - sn[q] * sr[q];
-          sn[q] = sn[q] * cr[q] + c[q] * sr[q];
-          c[q] = cn;
+          v0 += amp[q] * c[q];
+          v1 -= amp[q] * O[q] * sn[q];
+          v2 -= amp[q] * O[q] * O[q] * c[q];
         }
+        double *v = p->v + 3 * j;
+        v[0] += v0;
+        v[1] += v1;
+        v[2] += v2;
       }
-      double v0 = 0.0, v1 = 0.0, v2 = 0.0;
-      for (int q = 0; q < NB; q++) {
-        v0 += amp[q] * c[q];
-        v1 -= amp[q] * O[q] * sn[q];
-        v2 -= amp[q] * O[q] * O[q] * c[q];
-      }
-      double *v = p->v + 3 * j;
-      v[0] += v0;
-      v[1] += v1;
-      v[2] += v2;
     }
   }
+  free(tab);
   if (taper_m > 0) {
     for (long j = 0; j <= nseg; j++) {
       const double t = (double)j * h / taper_m;

@@ -568,6 +568,53 @@ static int woodbury_kernel(work *w, const coefset *c, int nr, double *qdd) {
   return 0;
 }
 
+/* Step 4 of accel for car j: e = A^-1 const_z and the axle terms kappa;
+ * ni and nac are compile-time constants for the usual cars (accel). */
+static inline __attribute__((always_inline)) void car_pre(work *w, const coefset *c, const car_blk *cb_, int j,
+                                                          const double *dz, const double *vz, const int ni,
+                                                          const int nac) {
+  int a0 = cb_->ax0;
+  size_t oa, on, onn;
+  car_offsets(w, j, &oa, &on, &onn);
+  double *e = w->ez + cb_->z0, f[8];
+  for (int a = 0; a < ni; a++) {
+    double sum = 0;
+    for (int b = 0; b < ni; b++)
+      sum += cb_->Cii[a * ni + b] * vz[cb_->z0 + b] + cb_->Kii[a * ni + b] * dz[cb_->z0 + b];
+    for (int l = 0; l < nac; l++) sum += cb_->Cia[a * nac + l] * w->udt[a0 + l] + cb_->Kia[a * nac + l] * w->ut[a0 + l];
+    f[a] = sum;
+  }
+  for (int a = 0; a < ni; a++) { /* e = A^-1 f */
+    const double *ai = c->Ainv + oa + (size_t)a * ni;
+    double sum = 0;
+    for (int b = 0; b < ni; b++) sum += ai[b] * f[b];
+    e[a] = sum;
+  }
+  for (int k = 0; k < nac; k++) {
+    int K = a0 + k;
+    double ck = w->mass[K] * w->uddc[K];
+    for (int l = 0; l < nac; l++) ck += cb_->Caa[k * nac + l] * w->udt[a0 + l] + cb_->Kaa[k * nac + l] * w->ut[a0 + l];
+    for (int a = 0; a < ni; a++)
+      ck += cb_->Cia[a * nac + k] * vz[cb_->z0 + a] + cb_->Kia[a * nac + k] * dz[cb_->z0 + a] -
+            c->E[on + (size_t)k * ni + a] * e[a];
+    w->kap[K] = ck;
+  }
+}
+
+/* Step 7 of accel for a car: its internal accelerations z'' (ni, nac
+ * compile-time constants for the usual cars) */
+static inline __attribute__((always_inline)) void car_post(work *w, const coefset *c, const car_blk *cb_,
+                                                           double *zdd, const int ni, const int nac) {
+  size_t on = cb_->on;
+  int a0 = cb_->ax0;
+  for (int a = 0; a < ni; a++) {
+    double sum = w->ez[cb_->z0 + a];
+    for (int l = 0; l < nac; l++)
+      sum += c->YC[on + (size_t)l * ni + a] * w->sc[a0 + l] + c->YK[on + (size_t)l * ni + a] * w->sk[a0 + l];
+    zdd[cb_->z0 + a] = -sum;
+  }
+}
+
 /* The core operation: accelerations a = [q'', z''] for predictors (dt, vt). */
 static int accel(work *w, coefset *c, double t, const double *dt_, const double *vt, double *acc) {
   const bl_structure *st = w->st;
@@ -654,31 +701,12 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
       for (int k = 0; k < nac; k++) w->kap[a0 + k] = 0;
       continue;
     }
-    size_t oa, on, onn;
-    car_offsets(w, j, &oa, &on, &onn);
-    double *e = w->ez + cb_->z0, f[8];
-    for (int a = 0; a < ni; a++) {
-      double sum = 0;
-      for (int b = 0; b < ni; b++)
-        sum += cb_->Cii[a * ni + b] * vz[cb_->z0 + b] + cb_->Kii[a * ni + b] * dz[cb_->z0 + b];
-      for (int l = 0; l < nac; l++) sum += cb_->Cia[a * nac + l] * w->udt[a0 + l] + cb_->Kia[a * nac + l] * w->ut[a0 + l];
-      f[a] = sum;
-    }
-    for (int a = 0; a < ni; a++) { /* e = A^-1 f */
-      const double *ai = c->Ainv + oa + (size_t)a * ni;
-      double sum = 0;
-      for (int b = 0; b < ni; b++) sum += ai[b] * f[b];
-      e[a] = sum;
-    }
-    for (int k = 0; k < nac; k++) {
-      int K = a0 + k;
-      double ck = w->mass[K] * w->uddc[K];
-      for (int l = 0; l < nac; l++) ck += cb_->Caa[k * nac + l] * w->udt[a0 + l] + cb_->Kaa[k * nac + l] * w->ut[a0 + l];
-      for (int a = 0; a < ni; a++)
-        ck += cb_->Cia[a * nac + k] * vz[cb_->z0 + a] + cb_->Kia[a * nac + k] * dz[cb_->z0 + a] -
-              c->E[on + (size_t)k * ni + a] * e[a];
-      w->kap[K] = ck;
-    }
+    if (ni == 6 && nac == 4) /* ten-DOF car */
+      car_pre(w, c, cb_, j, dz, vz, 6, 4);
+    else if (ni == 1 && nac == 1) /* one sprung mass on one axle */
+      car_pre(w, c, cb_, j, dz, vz, 1, 1);
+    else
+      car_pre(w, c, cb_, j, dz, vz, ni, nac);
   }
   /* 5. low-rank terms: rhs -= sum g_k kappa_k ; h_k */
   for (int k = 0; k < na; k++) {
@@ -779,14 +807,12 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
       for (int k = 0; k < nac; k++) w->P[a0 + k] = w->Pst[a0 + k];
       continue;
     }
-    size_t oa, on, onn;
-    car_offsets(w, j, &oa, &on, &onn);
-    for (int a = 0; a < ni; a++) {
-      double sum = w->ez[cb_->z0 + a];
-      for (int l = 0; l < nac; l++)
-        sum += c->YC[on + (size_t)l * ni + a] * w->sc[a0 + l] + c->YK[on + (size_t)l * ni + a] * w->sk[a0 + l];
-      zdd[cb_->z0 + a] = -sum;
-    }
+    if (ni == 6 && nac == 4)
+      car_post(w, c, cb_, zdd, 6, 4);
+    else if (ni == 1 && nac == 1)
+      car_post(w, c, cb_, zdd, 1, 1);
+    else
+      car_post(w, c, cb_, zdd, ni, nac);
     for (int k = 0; k < nac && !w->no_forces; k++) { /* contact forces: outputs only */
       int K = a0 + k;
       double f = w->mass[K] * w->uddc[K];

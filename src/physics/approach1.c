@@ -12,6 +12,7 @@
 #include <string.h>
 #include "modal.h"
 #include "rail_kernel.h"
+#include "simd2.h"
 
 typedef struct a1 {
   bl_structure st;
@@ -40,12 +41,17 @@ static void sines(double theta, int nr, double *s, double *c) {
   for (int q = 1; q < 4; q++) zs[q] = zs[q - 1] * c1 + zc[q - 1] * s1, zc[q] = zc[q - 1] * c1 - zs[q - 1] * s1;
   double s4 = zs[3], c4 = zc[3];
   int n = 0;
-  for (; n + 4 <= nr; n += 4)
-    for (int q = 0; q < 4; q++) {
-      s[n + q] = zs[q], c[n + q] = zc[q];
-      double a = zs[q] * c4 + zc[q] * s4, b = zc[q] * c4 - zs[q] * s4;
-      zs[q] = a, zc[q] = b;
-    }
+  v2d S0 = {zs[0], zs[1]}, S1 = {zs[2], zs[3]}, C0 = {zc[0], zc[1]}, C1 = {zc[2], zc[3]};
+  v2d vs4 = {s4, s4}, vc4 = {c4, c4};
+  for (; n + 4 <= nr; n += 4) { /* chains q = 0, 1 and 2, 3 in the lanes of two registers */
+    memcpy(s + n, &S0, sizeof S0), memcpy(s + n + 2, &S1, sizeof S1);
+    memcpy(c + n, &C0, sizeof C0), memcpy(c + n + 2, &C1, sizeof C1);
+    v2d a0 = S0 * vc4 + C0 * vs4, b0 = C0 * vc4 - S0 * vs4;
+    v2d a1 = S1 * vc4 + C1 * vs4, b1 = C1 * vc4 - S1 * vs4;
+    S0 = a0, C0 = b0, S1 = a1, C1 = b1;
+  }
+  zs[0] = S0[0], zs[1] = S0[1], zs[2] = S1[0], zs[3] = S1[1];
+  zc[0] = C0[0], zc[1] = C0[1], zc[2] = C1[0], zc[3] = C1[1];
   for (int q = 0; n < nr; n++, q++) s[n] = zs[q], c[n] = zc[q];
 }
 

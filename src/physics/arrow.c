@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "engine.h"
+#include "simd2.h"
 #include "smalllu.h"
 
 int bl_arrow_alloc(bl_arrow *a, int nb, int nd) {
@@ -41,9 +42,10 @@ void bl_arrow_matvec(const bl_arrow *a, const double *x, double *y) {
 
 /* a . b with four partial sums (independent additions) */
 static inline double dot4(const double *a, const double *b, int n) {
-  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  v2d s01 = {0, 0}, s23 = {0, 0};
   int i = 0;
-  for (; i + 3 < n; i += 4) s0 += a[i] * b[i], s1 += a[i + 1] * b[i + 1], s2 += a[i + 2] * b[i + 2], s3 += a[i + 3] * b[i + 3];
+  for (; i + 3 < n; i += 4) s01 += ld2(a + i) * ld2(b + i), s23 += ld2(a + i + 2) * ld2(b + i + 2);
+  double s0 = s01[0], s1 = s01[1], s2 = s23[0], s3 = s23[1];
   for (; i < n; i++) s0 += a[i] * b[i];
   return (s0 + s1) + (s2 + s3);
 }
@@ -56,11 +58,14 @@ void bl_arrow_matvec2(const bl_arrow *a, const double *x, const bl_arrow *b, con
     const double *qb = b->Q + (size_t)i * nb, *ub = b->U + (size_t)i * nd;
     y[i] = (dot4(qa, x, nb) + dot4(ua, xd, nd)) + (dot4(qb, z, nb) + dot4(ub, zd, nd));
   }
-  for (int j = 0; j < nd; j++) {
-    double s = a->D[j] * xd[j] + b->D[j] * zd[j];
-    const double *la = a->L + (size_t)j * nb, *lb = b->L + (size_t)j * nb;
-    for (int i = 0; i < nb; i++) s += la[i] * x[i] + lb[i] * z[i];
-    y[nb + j] = s;
+  /* y_d[j] = D_a x_d + D_b z_d + sum_i (L_a[j][i] x_i + L_b[j][i] z_i), the sum
+   * over i in order, the loop over j innermost (no chain of dependent adds) */
+  double *yd = y + nb;
+  for (int j = 0; j < nd; j++) yd[j] = a->D[j] * xd[j] + b->D[j] * zd[j];
+  for (int i = 0; i < nb; i++) {
+    double xi = x[i], zi = z[i];
+    const double *la = a->L + i, *lb = b->L + i;
+    for (int j = 0; j < nd; j++) yd[j] += la[(size_t)j * nb] * xi + lb[(size_t)j * nb] * zi;
   }
 }
 
@@ -83,13 +88,14 @@ int bl_arrow_lu_alloc(bl_arrow_lu *f, int nb, int nd) {
   f->tmp = calloc((size_t)nb + 1, sizeof(double));
   f->Sinv = calloc((size_t)nb * nb + 1, sizeof(double));
   f->UD = calloc((size_t)nb * nd + 1, sizeof(double));
+  f->LT = calloc((size_t)nb * nd + 1, sizeof(double));
   f->A = NULL;
-  return (f->S && f->ipiv && f->Dinv && f->tmp && f->Sinv && f->UD) ? 0 : -1;
+  return (f->S && f->ipiv && f->Dinv && f->tmp && f->Sinv && f->UD && f->LT) ? 0 : -1;
 }
 
 void bl_arrow_lu_free(bl_arrow_lu *f) {
-  free(f->S), free(f->ipiv), free(f->Dinv), free(f->tmp), free(f->Sinv), free(f->UD);
-  f->S = NULL, f->ipiv = NULL, f->Dinv = NULL, f->tmp = NULL, f->Sinv = NULL, f->UD = NULL;
+  free(f->S), free(f->ipiv), free(f->Dinv), free(f->tmp), free(f->Sinv), free(f->UD), free(f->LT);
+  f->S = NULL, f->ipiv = NULL, f->Dinv = NULL, f->tmp = NULL, f->Sinv = NULL, f->UD = NULL, f->LT = NULL;
 }
 
 int bl_arrow_factor(bl_arrow_lu *f, const bl_arrow *A) {
@@ -108,7 +114,8 @@ int bl_arrow_factor(bl_arrow_lu *f, const bl_arrow *A) {
       f->S[(size_t)i * nb + k] = s;
     }
   for (int i = 0; i < nb; i++)
-    for (int j = 0; j < nd; j++) f->UD[(size_t)i * nd + j] = A->U[(size_t)i * nd + j] * f->Dinv[j];
+    for (int j = 0; j < nd; j++)
+      f->UD[(size_t)i * nd + j] = A->U[(size_t)i * nd + j] * f->Dinv[j], f->LT[(size_t)i * nd + j] = A->L[(size_t)j * nb + i];
   if (nb == 0) return 0;
   if (bl_lu_factor(nb, f->S, f->ipiv)) return -1;
   /* explicit inverse (columns of the identity, stored transposed): the
@@ -134,11 +141,12 @@ void bl_arrow_solve(const bl_arrow_lu *f, double *b) {
     b[i] = s;
   }
   t = b;
-  for (int j = 0; j < nd; j++) {
-    double s = bd[j];
-    const double *l = A->L + (size_t)j * nb;
-    for (int i = 0; i < nb; i++) s -= l[i] * t[i];
-    bd[j] = s * f->Dinv[j];
+  /* bd[j] = (bd[j] - sum_i L[j][i] t[i]) / D_j, the sum over i in order,
+   * with the loop over j innermost (unit stride in L^T) */
+  for (int i = 0; i < nb; i++) {
+    const double *l = f->LT + (size_t)i * nd, ti = t[i];
+    for (int j = 0; j < nd; j++) bd[j] -= l[j] * ti;
   }
+  for (int j = 0; j < nd; j++) bd[j] *= f->Dinv[j];
 }
 

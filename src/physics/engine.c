@@ -30,6 +30,7 @@
 #include <string.h>
 #include "engine.h"
 #include "rail_kernel.h"
+#include "simd2.h"
 #include "smalllu.h"
 
 typedef struct car_blk {
@@ -513,12 +514,13 @@ static int woodbury_kernel(work *w, const coefset *c, int nr, double *qdd) {
   }
   for (int i = 0; i < nr; i++) {
     const double *g = w->G + (size_t)i * nq, *g1 = w->G1 + (size_t)i * nq, *g2 = w->G2 + (size_t)i * nq;
-    double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0, t2 = 0;
+    v2d a0 = {0, 0}, a1 = {0, 0}, a2 = {0, 0};
     int j = 0;
     for (; j + 1 < nq; j += 2) {
-      s0 += g[j] * y0[j], s1 += g1[j] * y0[j], s2 += g2[j] * y0[j];
-      t0 += g[j + 1] * y0[j + 1], t1 += g1[j + 1] * y0[j + 1], t2 += g2[j + 1] * y0[j + 1];
+      v2d y = ld2(y0 + j);
+      a0 += ld2(g + j) * y, a1 += ld2(g1 + j) * y, a2 += ld2(g2 + j) * y;
     }
+    double s0 = a0[0], s1 = a1[0], s2 = a2[0], t0 = a0[1], t1 = a1[1], t2 = a2[1];
     for (; j < nq; j++) s0 += g[j] * y0[j], s1 += g1[j] * y0[j], s2 += g2[j] * y0[j];
     p0[i] = s0 + t0, p1[i] = s1 + t1, p2[i] = s2 + t2;
     int k = w->kax[i];
@@ -674,11 +676,14 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
        * (independent additions: the loop is not bound by their latency) */
       int n = w->sp ? w->nb : nq, i = 0;
       double gd = 0, gv = 0, g1d = 0, g1v = 0, g2d = 0, hd = 0, hv = 0, h1d = 0, h1v = 0, h2d = 0;
-      for (; i + 1 < n; i += 2) {
-        gd += g[i] * dq[i], gv += g[i] * vq[i];
-        g1d += g1[i] * dq[i], g1v += g1[i] * vq[i], g2d += g2[i] * dq[i];
-        hd += g[i + 1] * dq[i + 1], hv += g[i + 1] * vq[i + 1];
-        h1d += g1[i + 1] * dq[i + 1], h1v += g1[i + 1] * vq[i + 1], h2d += g2[i + 1] * dq[i + 1];
+      {
+        v2d sd = {0, 0}, sv = {0, 0}, s1d = {0, 0}, s1v = {0, 0}, s2d = {0, 0};
+        for (; i + 1 < n; i += 2) {
+          v2d a = ld2(g + i), a1 = ld2(g1 + i), a2 = ld2(g2 + i), x = ld2(dq + i), y = ld2(vq + i);
+          sd += a * x, sv += a * y, s1d += a1 * x, s1v += a1 * y, s2d += a2 * x;
+        }
+        gd = sd[0], gv = sv[0], g1d = s1d[0], g1v = s1v[0], g2d = s2d[0];
+        hd = sd[1], hv = sv[1], h1d = s1d[1], h1v = s1v[1], h2d = s2d[1];
       }
       for (; i < n; i++) {
         gd += g[i] * dq[i], gv += g[i] * vq[i];

@@ -44,6 +44,7 @@ typedef struct bl_arrow_lu {
   double *Dinv;   /* nd */
   double *Sinv;   /* nb*nb explicit inverse of the Schur block (row-major) */
   double *UD;     /* nb*nd: U D^-1 */
+  double *LT;     /* nb*nd: L transposed */
   const bl_arrow *A;
   double *tmp;    /* nb */
 } bl_arrow_lu;

@@ -170,6 +170,16 @@ check "seeds: the table gives the acceleration fractiles" 'grep -q "p50 af" seed
 med=$(awk -F, 'NR > 1 { print $9 }' ps.csv | sort -g | sed -n 2p | awk '{ printf "%.4f", $1 }')
 got=$(awk '/^ +60.00/ { print $9 }' seeds.out)
 check "seeds: p50 of af is the median of the seeds ($med)" '[ "$got" = "$med" ]'
+# the summary line: the highest requested fractile, as in the statistics CSV and recomputed
+# here from the three seeds (Hyndman-Fan type 7: x[h] with h = (n - 1) p, interpolated)
+"$B" spectrum $V $IRR --csv st.csv >sts.out 2>/dev/null || fail "seeds csv: exit $?"
+p95=$(awk -F, 'NR > 1 && $17 > m { m = $17 } END { printf "%.3f", m }' st.csv)
+t7=$(awk -F, 'NR > 1 { print $9 }' ps.csv | sort -g |
+  awk '{ x[NR] = $1 } END { h = (NR - 1) * 0.95; i = int(h); printf "%.3f", x[i + 1] + (h - i) * (x[i + 2] - x[i + 1]) }')
+check "seeds summary: one line, p95 of the filtered acceleration as in the CSV ($p95)" \
+  "[ \"\$(grep -c '^summary (Approach 2, 3 seeds): ' sts.out)\" -eq 1 ] && grep -q 'p95 of max|a_b| filtered $p95 m/s^2 at 60 m/s (216.0 km/h)' sts.out"
+check "seeds summary: p95 = type-7 fractile of the seeds' values ($t7)" '[ "$p95" = "$t7" ]'
+check "seeds table: the solver named as elsewhere" 'grep -q "^# 3 seeds, .*, Approach 2;" seeds.out'
 "$B" spectrum $V --speeds 60 --fractiles 50 >nf.out 2>nf.err
 rc=$?
 check "--fractiles without --seeds is a usage error" '[ $rc -eq 2 ] && grep -q "needs --seeds" nf.err'

@@ -97,9 +97,9 @@ static int speed_stats(const bl_mc_result *r, const double *frac, int nfrac, bl_
   return rc;
 }
 
-static void print_table(const bl_mc_result *r, const bl_mc_stat *st, const int *complete) {
+static void print_table(const bl_mc_result *r, const bl_mc_stat *st, const int *complete, const char *solver) {
   printf("# %d seeds, %d points, filter cutoff %.1f Hz, %s; w in mm, af (filtered max|a_b|, the quantity "
-         "EN 1990 A2 limits) in m/s^2\n", r->nseeds, r->sets[0].npoints, r->sets[0].cutoff_Hz, r->sets[0].solver);
+         "EN 1990 A2 limits) in m/s^2\n", r->nseeds, r->sets[0].npoints, r->sets[0].cutoff_Hz, solver);
   printf("%8s %9s %9s", "v [m/s]", "mean w", "std w");
   for (int k = 0; k < r->nfrac; k++) {
     char h[40];
@@ -122,6 +122,31 @@ static void print_table(const bl_mc_result *r, const bl_mc_stat *st, const int *
     for (int k = 0; k < r->nfrac; k++) printf(" %9.4f", af->q[k]);
     printf(" %9.4f\n", af->max);
   }
+}
+
+/* One line after a run, as for a single spectrum: the largest value over
+ * the speeds of the highest requested fractile (the characteristic value a
+ * check uses, e.g. 95 %) of max|w_b| and of the filtered max|a_b|, with its
+ * speed, against the 3.5 m/s^2 of EN 1990 A2. */
+static void print_summary(FILE *f, const bl_mc_result *r, const bl_mc_stat *st, const int *complete,
+                          const char *solver) {
+  int k = 0;
+  for (int j = 1; j < r->nfrac; j++)
+    if (r->fractiles_pct[j] > r->fractiles_pct[k]) k = j;
+  int vw = -1, va = -1, ndone = 0;
+  for (int v = 0; v < r->nspeeds; v++) {
+    if (!complete[v]) continue;
+    ndone++;
+    if (vw < 0 || st[v * BL_MC_NQ + BL_MC_W].q[k] > st[vw * BL_MC_NQ + BL_MC_W].q[k]) vw = v;
+    if (va < 0 || st[v * BL_MC_NQ + BL_MC_AF].q[k] > st[va * BL_MC_NQ + BL_MC_AF].q[k]) va = v;
+  }
+  if (vw < 0 || r->nfrac == 0) return;
+  double w = st[vw * BL_MC_NQ + BL_MC_W].q[k], a = st[va * BL_MC_NQ + BL_MC_AF].q[k];
+  double p = r->fractiles_pct[k], v1 = r->rows[vw].v, v2 = r->rows[va].v;
+  fprintf(f, "summary (%s, %d seeds): p%g of max|w_b| %.3f mm at %g m/s (%.1f km/h); p%g of max|a_b| filtered "
+             "%.3f m/s^2 at %g m/s (%.1f km/h): %s the 3.5 m/s^2 limit of EN 1990 A2 (ballasted)%s\n",
+          solver, r->nseeds, p, 1e3 * w, v1, 3.6 * v1, p, a, v2, 3.6 * v2, a > 3.5 ? "EXCEEDS" : "below",
+          ndone < r->nspeeds ? " [partial]" : "");
 }
 
 /* A p % fractile of n samples (type 7) is an interpolation between the
@@ -315,13 +340,14 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
   }
   if (csv && !out_status && bl_write_seeds_stats_csv(csv, &r, st, complete, &err) != 0) out_status = cli_fail(&err);
   if (per && bl_write_seeds_per_seed_csv(per, &r, seeds, &err) != 0) out_status = cli_fail(&err);
-  if (!csv && !per && !png && !dumb && !out_status) print_table(&r, st, complete);
+  const char *solver = cli_approach_name(cm.m.solver.approach);
+  if (!csv && !per && !png && !dumb && !out_status) print_table(&r, st, complete, solver);
   if ((png || dumb) && !out_status) {
     static const char *const qname[3] = {"displacement", "filtered acceleration",
                                          "relative displacement"};
     char title[700];
     snprintf(title, sizeof title, "%s: %s over seeds %" PRIu64 "..%" PRIu64 ", %s", cm.name,
-             qname[cq], s0, s1, cli_approach_name(cm.m.solver.approach)); /* "Approach 2", as the other plots */
+             qname[cq], s0, s1, solver); /* "Approach 2", as the other plots */
     /* the smooth-track spectrum and the resonance speeds for reference */
     bl_spectrum smooth;
     memset(&smooth, 0, sizeof smooth);
@@ -343,6 +369,11 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
     int prc = plot_band(title, &r, st, complete, cq, have_smooth ? &smooth : NULL, &res, png, dumb);
     bl_spectrum_free(&smooth);
     if (prc) out_status = prc;
+  }
+  /* the summary goes where no data go */
+  if (!out_status && !(run_status && run_status != CLI_INTERRUPTED)) {
+    int to_stdout = !(csv && strcmp(csv, "-") == 0) && !(per && strcmp(per, "-") == 0);
+    print_summary(to_stdout ? stdout : stderr, &r, st, complete, solver);
   }
   rc = run_status ? run_status : out_status;
 out:

@@ -41,7 +41,7 @@ typedef struct bl_resonance {
   int n;                    /* speeds: 0 for BL_RES_NONE or a train without a regular car length */
   double f1_Hz, d_c;        /* the f1 used [Hz], the regular car length [m] */
   double v[BL_RES_SPEEDS];  /* v_i = d_c f1 / i [m/s] */
-  char what[16];            /* "coupled", "rigid", "bridge alone": what f1 is */
+  char what[16];            /* "coupled", "rigid", "bridge alone", "bridge on soil": what f1 is */
 } bl_resonance;
 
 /* "coupled", "rigid" or "none"; -1 for anything else. */

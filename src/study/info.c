@@ -101,7 +101,8 @@ int bl_resonance_compute(const bl_model *m, bl_approach a, bl_res_basis basis, b
     bl_bridge_modes *bm = NULL;
     int rc = bl_bridge_modes_new(m, 1, &bm, err);
     if (rc) return rc;
-    bl_resonance_fill(out, basis, "bridge alone", bm->f_Hz[0], d_c);
+    bl_resonance_fill(out, basis, m->bridge.supports == BL_SUPPORT_SOIL ? "bridge on soil" : "bridge alone",
+                      bm->f_Hz[0], d_c);
     bl_bridge_modes_free(bm);
     return 0;
   }

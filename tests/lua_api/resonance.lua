@@ -35,6 +35,10 @@ C.near(ballast.resonance(m10, "rigid").f1_Hz, f_rigid, 1e-12, "rigid f1 does not
 local rb = ballast.resonance(m, {approach = "bridge"})
 C.eq(rb.what, "bridge alone", "bridge-only approach")
 C.near(rb.f1_Hz, f_rigid, 1e-9, "bridge alone on rigid supports = eq. (46)")
+local full = ballast.load("paper-full")                -- Wolf-cone soil supports
+local rs = ballast.resonance(full, {approach = "bridge"})
+C.eq(rs.what, "bridge on soil", "bridge-only approach on soil")
+C.near(rs.f1_Hz, ballast.info(full).f_Hz[1], 1e-12, "the first bridge-soil mode (Sect. 3.1)")
 C.eq(#ballast.resonance(m, {markers = "none"}).marks, 0, "none: no markers")
 C.eq(#ballast.resonance(ballast.load("paper-verification")).marks, 0, "no regular car length: no markers")
 C.raises({"field 'markers': 'paper' is not a choice", "coupled", "rigid", "none"}, ballast.resonance, m, "paper")

@@ -173,7 +173,8 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
   }
   fprintf(f, "%s\n", terminal);
   if (i_out) fprintf(f, "set output $S[%d]\n", i_out);
-  if (i_title) fprintf(f, "set title $S[%d]\n", i_title);
+  /* text: the title one row up, off the row of the y label (below) */
+  if (i_title) fprintf(f, "set title $S[%d]%s\n", i_title, png || !i_y ? "" : " offset 0,1");
   if (i_x) fprintf(f, "set xlabel $S[%d]\n", i_x);
   /* the dumb terminal cannot turn a y label: it goes above the axis, at
    * the left of the title row */

@@ -233,8 +233,10 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
       /* the text beside the line, on its left near the right border */
       int left = x > xmin + 0.8 * (xmax - xmin);
       if (i_vm[v])
-        fprintf(f, "set label $S[%d] at %.17g, graph 0.96 %s font ',8'\n", i_vm[v], x,
-                left ? "right offset character -1,0" : "left offset character 2,0");
+        fprintf(f, "set label $S[%d] at %.17g, graph %s %s font ',8'%s\n", i_vm[v], x, png ? "0.96" : "1",
+                left ? (png ? "right offset character -1,0" : "right offset character -1,-1")
+                     : (png ? "left offset character 2,0" : "left offset character 2,-1"),
+                png ? "" : " front"); /* text: the first row inside the frame, over its tic marks */
     }
   }
   for (int k = 0; k < nmk; k++) {

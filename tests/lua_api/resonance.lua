@@ -52,6 +52,14 @@ if ballast.have_gnuplot() then
   C.truthy(txt:find(string.format("v3 = %.1f m/s", 24.775 * f_rigid / 3), 1, true), "plot: rigid v3 marker")
   txt = ballast.plot{series = s, dumb = true, quiet = true, resonance = m, markers = "none", width = 120, height = 25}
   C.truthy(not txt:find("resonance", 1, true), "plot: markers none")
+  -- a small text plot (the workbench's pane): the marker labels are in the first row inside the
+  -- frame, not hidden under its tic marks
+  local xs, ys = {}, {}
+  for v = 10, 90, 2 do xs[#xs + 1], ys[#ys + 1] = v, 4 + math.sin(v / 5) end
+  txt = ballast.plot{series = {{label = "c", x = xs, y = ys}}, dumb = true, quiet = true, width = 44, height = 16,
+                     vmarks = {{x = 42.1, label = "v4"}, {x = 56.1, label = "v3"}, {x = 84.1, label = "v2"}}}
+  C.truthy(txt:find("v4", 1, true) and txt:find("v3", 1, true) and txt:find("v2", 1, true),
+           "small plot: marker labels shown")
   C.raises({"field 'markers': 'x' is not a choice"}, ballast.plot, {series = s, dumb = true, resonance = m, markers = "x"})
   C.raises({"field 'markers' needs resonance"}, ballast.plot, {series = s, dumb = true, markers = "rigid"})
 end

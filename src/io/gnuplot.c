@@ -173,7 +173,8 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
   }
   fprintf(f, "%s\n", terminal);
   if (i_out) fprintf(f, "set output $S[%d]\n", i_out);
-  if (i_title) fprintf(f, "set title $S[%d]\n", i_title);
+  /* text: the title one row up, off the row of the y label (below) */
+  if (i_title) fprintf(f, "set title $S[%d]%s\n", i_title, png || !i_y ? "" : " offset 0,1");
   if (i_x) fprintf(f, "set xlabel $S[%d]\n", i_x);
   /* the dumb terminal cannot turn a y label: it goes above the axis, at
    * the left of the title row */
@@ -232,8 +233,10 @@ static char *build_script(const bl_plot *p, const char *terminal, const char *ou
       /* the text beside the line, on its left near the right border */
       int left = x > xmin + 0.8 * (xmax - xmin);
       if (i_vm[v])
-        fprintf(f, "set label $S[%d] at %.17g, graph 0.96 %s font ',8'\n", i_vm[v], x,
-                left ? "right offset character -1,0" : "left offset character 2,0");
+        fprintf(f, "set label $S[%d] at %.17g, graph %s %s font ',8'%s\n", i_vm[v], x, png ? "0.96" : "1",
+                left ? (png ? "right offset character -1,0" : "right offset character -1,-1")
+                     : (png ? "left offset character 2,0" : "left offset character 2,-1"),
+                png ? "" : " front"); /* text: the first row inside the frame, over its tic marks */
     }
   }
   for (int k = 0; k < nmk; k++) {

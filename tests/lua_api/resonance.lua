@@ -35,6 +35,10 @@ C.near(ballast.resonance(m10, "rigid").f1_Hz, f_rigid, 1e-12, "rigid f1 does not
 local rb = ballast.resonance(m, {approach = "bridge"})
 C.eq(rb.what, "bridge alone", "bridge-only approach")
 C.near(rb.f1_Hz, f_rigid, 1e-9, "bridge alone on rigid supports = eq. (46)")
+local full = ballast.load("paper-full")                -- Wolf-cone soil supports
+local rs = ballast.resonance(full, {approach = "bridge"})
+C.eq(rs.what, "bridge on soil", "bridge-only approach on soil")
+C.near(rs.f1_Hz, ballast.info(full).f_Hz[1], 1e-12, "the first bridge-soil mode (Sect. 3.1)")
 C.eq(#ballast.resonance(m, {markers = "none"}).marks, 0, "none: no markers")
 C.eq(#ballast.resonance(ballast.load("paper-verification")).marks, 0, "no regular car length: no markers")
 C.raises({"field 'markers': 'paper' is not a choice", "coupled", "rigid", "none"}, ballast.resonance, m, "paper")
@@ -48,6 +52,14 @@ if ballast.have_gnuplot() then
   C.truthy(txt:find(string.format("v3 = %.1f m/s", 24.775 * f_rigid / 3), 1, true), "plot: rigid v3 marker")
   txt = ballast.plot{series = s, dumb = true, quiet = true, resonance = m, markers = "none", width = 120, height = 25}
   C.truthy(not txt:find("resonance", 1, true), "plot: markers none")
+  -- a small text plot (the workbench's pane): the marker labels are in the first row inside the
+  -- frame, not hidden under its tic marks
+  local xs, ys = {}, {}
+  for v = 10, 90, 2 do xs[#xs + 1], ys[#ys + 1] = v, 4 + math.sin(v / 5) end
+  txt = ballast.plot{series = {{label = "c", x = xs, y = ys}}, dumb = true, quiet = true, width = 44, height = 16,
+                     vmarks = {{x = 42.1, label = "v4"}, {x = 56.1, label = "v3"}, {x = 84.1, label = "v2"}}}
+  C.truthy(txt:find("v4", 1, true) and txt:find("v3", 1, true) and txt:find("v2", 1, true),
+           "small plot: marker labels shown")
   C.raises({"field 'markers': 'x' is not a choice"}, ballast.plot, {series = s, dumb = true, resonance = m, markers = "x"})
   C.raises({"field 'markers' needs resonance"}, ballast.plot, {series = s, dumb = true, markers = "rigid"})
 end

@@ -42,6 +42,7 @@ struct bl_profile {
   double x0, h, inv_h;
   long nseg;
   double *v;
+  double *cf;   /* per segment j: c0..c5 of the quintic in t (eval_tab), formed once */
   /* PROF_DATA: knots x[0..n), values y, second derivatives m */
   int n;
   double *x, *y, *m;
@@ -229,6 +230,7 @@ static bl_profile *profile_new(int kind) {
 void bl_profile_free(bl_profile *p) {
   if (!p) return;
   free(p->v);
+  free(p->cf);
   free(p->x);
   free(p->y);
   free(p->m);
@@ -379,6 +381,23 @@ int bl_profile_psd(const bl_psd *psd, uint64_t seed, double lambda_min, double l
       v[2] = w2 * r + 2.0 * w1 * r1 + w * r2;
     }
   }
+  /* coefficients of the quintic Hermite of every segment, formed once with
+   * the operations eval_tab used per call (the same bits) */
+  p->cf = malloc(sizeof(double) * 6 * (size_t)nseg);
+  if (!p->cf) {
+    bl_profile_free(p);
+    return bl_error_set(err, BL_ENOMEM, "profile: out of memory for %ld nodes", nseg + 1);
+  }
+  for (long j = 0; j < nseg; j++) {
+    const double *a = p->v + 3 * j, *b = a + 3;
+    const double f0 = a[0], d0 = h * a[1], s0 = h * h * a[2];
+    const double f1 = b[0], d1 = h * b[1], s1 = h * h * b[2];
+    double *c = p->cf + 6 * j;
+    c[0] = f0, c[1] = d0, c[2] = 0.5 * s0;
+    c[3] = 10.0 * (f1 - f0) - 6.0 * d0 - 4.0 * d1 - 1.5 * s0 + 0.5 * s1;
+    c[4] = -15.0 * (f1 - f0) + 8.0 * d0 + 7.0 * d1 + 1.5 * s0 - s1;
+    c[5] = 6.0 * (f1 - f0) - 3.0 * (d0 + d1) - 0.5 * s0 + 0.5 * s1;
+  }
   *out = p;
   bl_error_clear(err);
   return BL_OK;
@@ -495,16 +514,11 @@ static void eval_tab(const bl_profile *p, double x, double *r, double *r1, doubl
   }
   long j = (long)s;
   if (j >= p->nseg) j = p->nseg - 1;
-  const double t = s - (double)j, h = p->h;
-  const double *a = p->v + 3 * j, *b = a + 3;
-  /* quintic Hermite on [0,1] in t with data f, h f', h^2 f'' at both ends */
-  const double f0 = a[0], d0 = h * a[1], s0 = h * h * a[2];
-  const double f1 = b[0], d1 = h * b[1], s1 = h * h * b[2];
-  /* coefficients of f(t) = c0 + c1 t + ... + c5 t^5 */
-  const double c0 = f0, c1 = d0, c2 = 0.5 * s0;
-  const double c3 = 10.0 * (f1 - f0) - 6.0 * d0 - 4.0 * d1 - 1.5 * s0 + 0.5 * s1;
-  const double c4 = -15.0 * (f1 - f0) + 8.0 * d0 + 7.0 * d1 + 1.5 * s0 - s1;
-  const double c5 = 6.0 * (f1 - f0) - 3.0 * (d0 + d1) - 0.5 * s0 + 0.5 * s1;
+  const double t = s - (double)j;
+  /* quintic Hermite on [0,1] in t with data f, h f', h^2 f'' at both ends:
+   * f(t) = c0 + c1 t + ... + c5 t^5, coefficients formed at build time */
+  const double *cf = p->cf + 6 * j;
+  const double c0 = cf[0], c1 = cf[1], c2 = cf[2], c3 = cf[3], c4 = cf[4], c5 = cf[5];
   if (r) *r = c0 + t * (c1 + t * (c2 + t * (c3 + t * (c4 + t * c5))));
   if (r1) *r1 = (c1 + t * (2.0 * c2 + t * (3.0 * c3 + t * (4.0 * c4 + t * 5.0 * c5)))) * p->inv_h;
   if (r2)

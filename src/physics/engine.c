@@ -90,6 +90,11 @@ typedef struct work {
    * h_k = sum_e (ka0 g_l + ka1 g'_l) + ka2 g''_k over the partners l = kl */
   double *kth, *kW, *kscr, *ky0, *kz, *kp, *kq, *ka0, *ka1, *ka2;
   int *kl, *kn, *kax;
+  /* Approach 2: per car the LU of its SDOF block for the axles on the track (key: bit per axle) */
+  double *bmlu;
+  int *bmpiv;
+  unsigned *bmkey;
+  const coefset **bmcs;
   double *P;                 /* contact forces output */
   int no_forces;             /* bl_run_opts.no_forces */
   unsigned char *idle;       /* per car: not integrated in this call (car_idle) */
@@ -248,10 +253,16 @@ static inline __attribute__((always_inline)) void lu_solve_rows(int n, const dou
  * eliminated onto the bridge unknowns, A -= Ub B^-1 [L_b | rhs_p], with
  * Zc = B^-1 [L_b | rhs_p] kept for the back-substitution; m and nb are
  * compile-time constants where sparse_solve_nb dispatches on them. */
-static inline __attribute__((always_inline)) int car_block(work *w, const coefset *c, double *A, double *x,
+static inline __attribute__((always_inline)) int car_block(work *w, const coefset *c, int j, double *A, double *x,
                                                            double *Zc, const int *act, const int m, const int nb) {
   int nq = w->nq, nb1 = nb + 1;
-  double *Ub = w->ub, *Bm = w->bm;
+  double *Ub = w->ub;
+  /* B = D + the car's SDOF coupling depends only on which of its axles are
+   * on the track and on (cg, cb): its LU is kept while they do not change */
+  unsigned key = 0;
+  for (int a = 0; a < m; a++) key |= 1u << (act[a] - w->cars[j].ax0);
+  double *Bm = w->bmlu + (size_t)j * 64;
+  int *piv = w->bmpiv + (size_t)j * 8, fresh = w->bmkey[j] != key || w->bmcs[j] != c;
   for (int a = 0; a < m; a++) {
     int k = act[a];
     const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
@@ -263,7 +274,8 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
       Zc[a * nb1 + i] = v + gk * h[i];   /* row of axle k, bridge columns */
     }
     Zc[a * nb1 + nb] = w->rhs[nb + k];
-    for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
+    if (fresh)
+      for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
   }
   for (int a = 0; a < m; a++) { /* + sum_k g_k (bridge) h_k[l] in the column of axle l */
     const double *g = w->G + (size_t)w->slot[act[a]] * nq, *h = w->H + (size_t)w->slot[act[a]] * nq;
@@ -273,8 +285,11 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
         for (int i = 0; i < nb; i++) Ub[i * 8 + b] += g[i] * hl;
     }
   }
-  int piv[8];
-  if (bl_lu_factor_inl(m, Bm, piv)) return -1;
+  if (fresh) {
+    w->bmkey[j] = 0, w->bmcs[j] = NULL;
+    if (bl_lu_factor_inl(m, Bm, piv)) return -1;
+    w->bmkey[j] = key, w->bmcs[j] = c;
+  }
   lu_solve_rows(m, Bm, piv, Zc, nb1);
   for (int a = 0; a < m; a++) { /* A -= Ub Zc, x -= Ub z: row a of Zc at a time (unit stride) */
     const double *za = Zc + a * nb1;
@@ -323,11 +338,11 @@ static inline __attribute__((always_inline)) int sparse_solve_nb(work *w, const 
     double *Zc = Z + zo; /* m rows of nb + 1: B^-1 [L_b | rhs_p] */
     int rc;
     switch (m) { /* the usual active counts of a car with up to 4 axles, unrolled */
-    case 1: rc = car_block(w, c, A, x, Zc, act, 1, nb); break;
-    case 2: rc = car_block(w, c, A, x, Zc, act, 2, nb); break;
-    case 3: rc = car_block(w, c, A, x, Zc, act, 3, nb); break;
-    case 4: rc = car_block(w, c, A, x, Zc, act, 4, nb); break;
-    default: rc = car_block(w, c, A, x, Zc, act, m, nb);
+    case 1: rc = car_block(w, c, j, A, x, Zc, act, 1, nb); break;
+    case 2: rc = car_block(w, c, j, A, x, Zc, act, 2, nb); break;
+    case 3: rc = car_block(w, c, j, A, x, Zc, act, 3, nb); break;
+    case 4: rc = car_block(w, c, j, A, x, Zc, act, 4, nb); break;
+    default: rc = car_block(w, c, j, A, x, Zc, act, m, nb);
     }
     if (rc) return -1;
     zo += (size_t)m * nb1;
@@ -897,6 +912,7 @@ static void work_free(work *w) {
   free(w->P), free(w->wpt), free(w->apt), free(w->phi);
   free(w->kth), free(w->kW), free(w->kscr), free(w->ky0), free(w->kz), free(w->kp), free(w->kq);
   free(w->ka0), free(w->ka1), free(w->ka2), free(w->kl), free(w->kn), free(w->kax);
+  free(w->bmlu), free(w->bmpiv), free(w->bmkey), free(w->bmcs);
   coefset_free(&w->cs0), coefset_free(&w->cs1);
 }
 
@@ -991,6 +1007,12 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
     goto done;
   }
   w.ez = calloc((size_t)w.nz + 1, sizeof(double));
+  w.bmlu = calloc(64 * ((size_t)w.ncar + 1), sizeof(double)), w.bmpiv = calloc(8 * ((size_t)w.ncar + 1), sizeof(int));
+  w.bmkey = calloc((size_t)w.ncar + 1, sizeof(unsigned)), w.bmcs = calloc((size_t)w.ncar + 1, sizeof(coefset *));
+  if (!w.bmlu || !w.bmpiv || !w.bmkey || !w.bmcs) {
+    rc = bl_error_set(err, BL_ENOMEM, "out of memory (train blocks)");
+    goto done;
+  }
   int n = nq + w.nz;
   d = calloc((size_t)n, sizeof(double)), vel = calloc((size_t)n, sizeof(double)), a = calloc((size_t)n, sizeof(double));
   dt_ = calloc((size_t)n, sizeof(double)), vt = calloc((size_t)n, sizeof(double));

@@ -303,8 +303,22 @@ static int run_items(const bl_mc_job *j, bl_mc_cache *c, const long *items, long
   for (long k = 0; k < n; k++)
     if (items[k] < 0 || items[k] >= total)
       return bl_error_set(err, BL_EINVAL, "work item %ld out of range 0..%ld", items[k], total - 1);
-  if (release)
+  /* release mode (the items grouped by pair): the thread that takes the
+   * first item of a pair also makes the solver of the next pair, so that the
+   * threads arriving there find it ready instead of waiting for its profile */
+  long *ahead = NULL;
+  if (release) {
     for (long k = 0; k < n; k++) c->e[items[k] / j->nspeeds].left++;
+    ahead = malloc(((size_t)n + 1) * sizeof *ahead);
+    if (!ahead) return bl_error_set(err, BL_ENOMEM, "out of memory for %ld work items", n);
+    long next = -1; /* the pair of the group after the current one */
+    for (long k = n - 1; k >= 0; k--) {
+      long p = items[k] / j->nspeeds;
+      int first = k == 0 || items[k - 1] / j->nspeeds != p;
+      ahead[k] = first ? next : -1;
+      if (first) next = p;
+    }
+  }
   int threads = j->opts.threads > 0 ? j->opts.threads : omp_get_max_threads();
   if (threads > n) threads = n > 0 ? (int)n : 1;
   volatile const int *cancel = j->opts.cancel;
@@ -328,6 +342,10 @@ static int run_items(const bl_mc_job *j, bl_mc_cache *c, const long *items, long
     bl_error e;
     bl_error_clear(&e);
     int rc = run_one(j, c, item, &row, &info, &e);
+    if (ahead && ahead[k] >= 0) { /* (its own error, if any, is reported by its items) */
+      const bl_solver *sn;
+      cache_get(c, (int)(ahead[k] / j->nseeds), (int)(ahead[k] % j->nseeds), &sn, NULL);
+    }
     if (release) cache_done(c, it.set, it.seed);
     if (rc == BL_ECANCEL && cancel && *cancel) continue;
     if (rc) {
@@ -354,6 +372,7 @@ static int run_items(const bl_mc_job *j, bl_mc_cache *c, const long *items, long
     }
   }
 
+  free(ahead);
   if (fail_item >= 0) {
     char what[160];
     bl_mc_item_describe(j, fail_item, what, sizeof what);

@@ -6,6 +6,9 @@
 #   scripts/bench.sh            # all cases, 3 runs each (the seeds case once)
 #   RUNS=5 scripts/bench.sh a2  # only the cases whose name contains "a2"
 #   SEED_RUNS=3 scripts/bench.sh seeds
+#   OLD=/path/to/old/ballast scripts/bench.sh a2   # A/B: the old and the built
+#       program alternately on each case (the machine's speed drifts; an
+#       interleaved comparison separates the code from the machine)
 # The issue-14 targets are the first four cases; all cases take ~10 min on
 # the idle 2-core machine.
 set -euo pipefail
@@ -63,6 +66,28 @@ micro+=(
 
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
+if [[ -n ${OLD:-} ]]; then
+  printf '%-24s %12s %12s %12s %12s %8s\n' case "old wall" "new wall" "old cpu" "new cpu" ratio
+  for c in "${cases[@]}"; do
+    IFS='|' read -r name target cmd <<<"$c"
+    [[ -n "$filter" && "$name" != *"$filter"* ]] && continue
+    n=$RUNS
+    [[ $name == *seeds* ]] && n=$SEED_RUNS
+    : >"$out/old" && : >"$out/new"
+    for ((r = 0; r < n; r++)); do
+      for which in old new; do
+        prog=$B
+        [[ $which == old ]] && prog=$OLD
+        /usr/bin/time -f "%e %U %S" -o "$out/one" ${cmd/#$B/$prog} >/dev/null 2>"$out/err" || { cat "$out/err" >&2; exit 1; }
+        cat "$out/one" >>"$out/$which"
+      done
+    done
+    ow=$(awk '{print $1}' "$out/old" | median) nw=$(awk '{print $1}' "$out/new" | median)
+    oc=$(awk '{print $2+$3}' "$out/old" | median) nc=$(awk '{print $2+$3}' "$out/new" | median)
+    printf '%-24s %12.2f %12.2f %12.2f %12.2f %8.2f\n' "$name" "$ow" "$nw" "$oc" "$nc" "$(awk -v a="$nw" -v b="$ow" 'BEGIN {print a / b}')"
+  done
+  exit 0
+fi
 printf '%-24s %-22s %10s %10s %10s\n' case target "wall [s]" "cpu [s]" "RSS [MB]"
 for c in "${cases[@]}"; do
   IFS='|' read -r name target cmd <<<"$c"

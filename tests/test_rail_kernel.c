@@ -106,7 +106,7 @@ static void crossing(bl_integrator integ, double v) {
   for (int c = 0; c < 2; c++) {
     bl_history_init(&h[c]);
     bl_recorder rec = bl_history_recorder(&h[c]);
-    bl_engine_extra xt = {NULL, NULL, 0, 0, 0, c};
+    bl_engine_extra xt = {NULL, NULL, 0, 0, 0, c, 0, NULL};
     bl_run_opts o = {3, x, NULL, -1, 0};
     bl_run_info ri;
     if (bl_engine_run_x(s, st, v, &o, &rec, &ri, &xt, &e)) fail_msg("%s", e.msg);

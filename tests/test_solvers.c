@@ -235,7 +235,7 @@ static void energy_run(bl_integrator integ, double dt, double *drift) {
   double v = 500; /* run length (2 L0 + Lb)/v = 0.155 s */
   long cap = (long)(0.2 / dt) + 10;
   double *E = calloc((size_t)cap, sizeof(double));
-  bl_engine_extra xt = {d0, E, cap, 1, 0, 0};
+  bl_engine_extra xt = {d0, E, cap, 1, 0, 0, 0, NULL};
   bl_run_opts o = {0, NULL, NULL, 0, 0};
   bl_run_info ri;
   assert_int_equal(bl_engine_run_x(s, S, v, &o, NULL, &ri, &xt, &e), 0);
@@ -275,7 +275,7 @@ static void test_convective(void **st) {
     bl_history h;
     bl_history_init(&h);
     bl_recorder rec = bl_history_recorder(&h);
-    bl_engine_extra xt = {NULL, NULL, 0, 0, c, 0};
+    bl_engine_extra xt = {NULL, NULL, 0, 0, c, 0, 0, NULL};
     bl_run_opts o = {1, &x, NULL, -1, 0};
     bl_run_info ri;
     assert_int_equal(bl_engine_run_x(s, bl_modal_structure(s), 70, &o, &rec, &ri, &xt, &e), 0);
@@ -377,6 +377,39 @@ static void test_no_forces(void **st) {
   bl_model_free(&m);
 }
 
+/* Approach 2: a car none of whose axles on the track is coupled to the bridge
+ * (beyond the border table, 18/beta from the bridge) is solved without the
+ * bridge block; the run is bit for bit the one with the full elimination.
+ * Four 2-DOF cars 30 m apart: most of the time one of them is out there. */
+static void test_decoupled_cars(void **st) {
+  (void)st;
+  bl_model m;
+  bl_error e;
+  four_cars(&m, 30);
+  bl_solver *s;
+  assert_int_equal(bl_solver_new_approach(&m, BL_APPROACH_2, &s, &e), 0);
+  double x[2] = {m.bridge.L / 2, m.bridge.L / 4};
+  bl_history h[2];
+  long ndec[2] = {0, 0};
+  for (int c = 0; c < 2; c++) {
+    bl_history_init(&h[c]);
+    bl_recorder r = bl_history_recorder(&h[c]);
+    bl_engine_extra xt = {NULL, NULL, 0, 0, 0, 0, c, &ndec[c]};
+    bl_run_opts o = {2, x, NULL, -1, 0};
+    bl_run_info ri;
+    assert_int_equal(bl_engine_run_x(s, bl_modal_structure(s), 40, &o, &r, &ri, &xt, &e), 0);
+  }
+  assert_int_equal(h[0].nt, h[1].nt);
+  assert_memory_equal(h[0].w, h[1].w, sizeof(double) * 2 * (size_t)h[0].nt);
+  assert_memory_equal(h[0].a, h[1].a, sizeof(double) * 2 * (size_t)h[0].nt);
+  assert_memory_equal(h[0].P, h[1].P, sizeof(double) * (size_t)h[0].naxles * (size_t)h[0].nt);
+  print_message("car blocks solved without the bridge block: %ld of the run's steps x cars\n", ndec[0]);
+  assert_true(ndec[0] > h[0].nt / 2 && ndec[1] == 0); /* the short cut was taken, and not with full_elimination */
+  bl_history_free(&h[0]), bl_history_free(&h[1]);
+  bl_solver_free(s);
+  bl_model_free(&m);
+}
+
 /* The spectrum's modal-space peaks (bl_recorder.push_modal: modal histories,
  * filter on the modal series, pruned reduction over the points) against the
  * peaks of the point histories of the same run (bl_history_peaks: every
@@ -436,7 +469,7 @@ int main(void) {
       cmocka_unit_test(test_fryba),       cmocka_unit_test(test_quasistatic),   cmocka_unit_test(test_a1_a2),
       cmocka_unit_test(test_newmark_rk4_dt), cmocka_unit_test(test_nr_convergence), cmocka_unit_test(test_energy),
       cmocka_unit_test(test_convective),    cmocka_unit_test(test_stability_limit),
-      cmocka_unit_test(test_no_forces),     cmocka_unit_test(test_modal_peaks),
+      cmocka_unit_test(test_no_forces), cmocka_unit_test(test_decoupled_cars),     cmocka_unit_test(test_modal_peaks),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

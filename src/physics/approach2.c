@@ -54,8 +54,15 @@ static void a2_border(const bl_structure *st, double x, double *Mc, double *Cc, 
 static void a2_contact(const bl_structure *st, int k, double x, double *g, double *g1, double *g2) {
   const a2 *p = st->data;
   int nb = st->nb;
-  /* sparse: only the bridge part and g[nb + k] are read (engine.h sparse_d) */
-  bl_rail_psi_eval_all(p->base.psi, x, g, g1, g2);
+  /* sparse: only the bridge part and g[nb + k] are read (engine.h sparse_d).
+   * Beyond the border table (more than 18/beta from the bridge, where the
+   * border columns are zero and Psi has decayed to e^-18 = 1.5e-8 of its
+   * size at the bridge) the axle is not coupled to the bridge modes at all */
+  double u = (x - p->x0) * p->ihx;
+  if (u < 0 || u > p->ngrid - 1)
+    for (int m = 0; m < nb; m++) g[m] = g1[m] = g2[m] = 0;
+  else
+    bl_rail_psi_eval_all(p->base.psi, x, g, g1, g2);
   g[nb + k] = 1.0, g1[nb + k] = 0.0, g2[nb + k] = 0.0;
 }
 

@@ -97,6 +97,8 @@ typedef struct work {
   const coefset **bmcs;
   double *P;                 /* contact forces output */
   int no_forces;             /* bl_run_opts.no_forces */
+  int full_elim;             /* bl_engine_extra.full_elimination */
+  long *n_dec;               /* bl_engine_extra.n_decoupled */
   unsigned char *idle;       /* per car: not integrated in this call (car_idle) */
   double *wpt, *apt, *phi;   /* output points */
   int npts;
@@ -263,6 +265,40 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
   for (int a = 0; a < m; a++) key |= 1u << (act[a] - w->cars[j].ax0);
   double *Bm = w->bmlu + (size_t)j * 64;
   int *piv = w->bmpiv + (size_t)j * 8, fresh = w->bmkey[j] != key || w->bmcs[j] != c;
+  /* a car whose axles on the track have no bridge coupling at all (contact
+   * vectors, their combinations h and border columns zero in the bridge
+   * modes: far out on the approaches) adds nothing to the bridge block; its
+   * SDOFs are solved alone.  The same bits as the full elimination, whose
+   * bridge terms are exact zeros then. */
+  int dec = !w->full_elim;
+  for (int a = 0; a < m && dec; a++) {
+    int k = act[a];
+    const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
+    const double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb;
+    for (int i = 0; i < nb && dec; i++) dec = g[i] == 0 && h[i] == 0 && bm[i] == 0 && bm[nb + i] == 0 && bm[2 * nb + i] == 0;
+  }
+  if (dec) {
+    double z[8];
+    for (int a = 0; a < m; a++) {
+      int k = act[a];
+      const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
+      double gk = g[nb + k];
+      for (int i = 0; i < nb; i++) Zc[a * nb1 + i] = 0;
+      z[a] = w->rhs[nb + k];
+      if (fresh)
+        for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
+    }
+    if (fresh) {
+      w->bmkey[j] = 0, w->bmcs[j] = NULL;
+      if (bl_lu_factor_inl(m, Bm, piv)) return -1;
+      w->bmkey[j] = key, w->bmcs[j] = c;
+    }
+    bl_lu_solve_inl(m, Bm, piv, z);
+    for (int a = 0; a < m; a++) Zc[a * nb1 + nb] = z[a];
+    if (w->n_dec) ++*w->n_dec;
+    (void)A, (void)x, (void)Ub;
+    return 0;
+  }
   for (int a = 0; a < m; a++) {
     int k = act[a];
     const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
@@ -962,6 +998,8 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   memset(&w, 0, sizeof w);
   w.s = s, w.st = st, w.v = v, w.vc = (xtra && xtra->no_convective) ? 0.0 : v, w.sp = st->sparse_d, w.nb = st->nb, w.nq = st->nq, w.na = (xtra && xtra->no_train) ? 0 : s->axles.n, w.Pst = s->axles.load_N;
   w.no_forces = opt->no_forces;
+  w.full_elim = xtra && xtra->full_elimination;
+  w.n_dec = xtra ? xtra->n_decoupled : NULL;
   int na = w.na, nq = w.nq, rc = 0;
   size_t nan_ = (size_t)na + 1, gq = (size_t)na * nq + 1;
   w.axle_car = calloc(nan_, sizeof(int));

@@ -277,41 +277,35 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
     const double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb;
     for (int i = 0; i < nb && dec; i++) dec = g[i] == 0 && h[i] == 0 && bm[i] == 0 && bm[nb + i] == 0 && bm[2 * nb + i] == 0;
   }
-  if (dec) {
-    double z[8];
-    for (int a = 0; a < m; a++) {
-      int k = act[a];
-      const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
-      double gk = g[nb + k];
-      for (int i = 0; i < nb; i++) Zc[a * nb1 + i] = 0;
-      z[a] = w->rhs[nb + k];
-      if (fresh)
-        for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
-    }
-    if (fresh) {
-      w->bmkey[j] = 0, w->bmcs[j] = NULL;
-      if (bl_lu_factor_inl(m, Bm, piv)) return -1;
-      w->bmkey[j] = key, w->bmcs[j] = c;
-    }
-    bl_lu_solve_inl(m, Bm, piv, z);
-    for (int a = 0; a < m; a++) Zc[a * nb1 + nb] = z[a];
-    if (w->n_dec) ++*w->n_dec;
-    (void)A, (void)x, (void)Ub;
-    return 0;
-  }
   for (int a = 0; a < m; a++) {
     int k = act[a];
     const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
     const double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb, *bc = bm + nb, *bk = bc + nb;
     double gk = g[nb + k];
-    for (int i = 0; i < nb; i++) {
-      double v = bm[i] + c->cg * bc[i] + c->cb * bk[i];
-      Ub[i * 8 + a] = v;                 /* column of axle k in the bridge rows */
-      Zc[a * nb1 + i] = v + gk * h[i];   /* row of axle k, bridge columns */
-    }
+    if (dec)
+      for (int i = 0; i < nb; i++) Zc[a * nb1 + i] = 0;
+    else
+      for (int i = 0; i < nb; i++) {
+        double v = bm[i] + c->cg * bc[i] + c->cb * bk[i];
+        Ub[i * 8 + a] = v;               /* column of axle k in the bridge rows */
+        Zc[a * nb1 + i] = v + gk * h[i]; /* row of axle k, bridge columns */
+      }
     Zc[a * nb1 + nb] = w->rhs[nb + k];
     if (fresh)
       for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
+  }
+  if (fresh) {
+    w->bmkey[j] = 0, w->bmcs[j] = NULL;
+    if (bl_lu_factor_inl(m, Bm, piv)) return -1;
+    w->bmkey[j] = key, w->bmcs[j] = c;
+  }
+  if (dec) { /* the right-hand side column alone */
+    double z[8];
+    for (int a = 0; a < m; a++) z[a] = Zc[a * nb1 + nb];
+    lu_solve_rows(m, Bm, piv, z, 1);
+    for (int a = 0; a < m; a++) Zc[a * nb1 + nb] = z[a];
+    if (w->n_dec) ++*w->n_dec;
+    return 0;
   }
   for (int a = 0; a < m; a++) { /* + sum_k g_k (bridge) h_k[l] in the column of axle l */
     const double *g = w->G + (size_t)w->slot[act[a]] * nq, *h = w->H + (size_t)w->slot[act[a]] * nq;
@@ -320,11 +314,6 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
       if (hl != 0)
         for (int i = 0; i < nb; i++) Ub[i * 8 + b] += g[i] * hl;
     }
-  }
-  if (fresh) {
-    w->bmkey[j] = 0, w->bmcs[j] = NULL;
-    if (bl_lu_factor_inl(m, Bm, piv)) return -1;
-    w->bmkey[j] = key, w->bmcs[j] = c;
   }
   lu_solve_rows(m, Bm, piv, Zc, nb1);
   for (int a = 0; a < m; a++) { /* A -= Ub Zc, x -= Ub z: row a of Zc at a time (unit stride) */

@@ -56,6 +56,17 @@ static int wait_done(tui_worker *w, double limit_s) {
   return 1;
 }
 
+/* w initialised and running a spectrum job of model m */
+static void start_spectrum(tui_worker *w, const bl_model *m) {
+  bl_error err;
+  tui_worker_init(w);
+  tui_job job;
+  memset(&job, 0, sizeof job);
+  job.kind = TUI_JOB_SPECTRUM;
+  assert_int_equal(bl_model_copy(&job.model, m, &err), 0);
+  assert_int_equal(tui_worker_start(w, &job, &err), 0);
+}
+
 static void test_spectrum_matches_direct_run(void **state) {
   (void)state;
   static bl_model m;
@@ -73,12 +84,7 @@ static void test_spectrum_matches_direct_run(void **state) {
   assert_int_equal(bl_spectrum_run(s, speeds, n, &o, &sp, &err), 0);
   /* worker */
   static tui_worker w;
-  tui_worker_init(&w);
-  tui_job job;
-  memset(&job, 0, sizeof job);
-  job.kind = TUI_JOB_SPECTRUM;
-  assert_int_equal(bl_model_copy(&job.model, &m, &err), 0);
-  assert_int_equal(tui_worker_start(&w, &job, &err), 0);
+  start_spectrum(&w, &m);
   /* a second job while one runs is refused, and its model still freed */
   tui_job again;
   memset(&again, 0, sizeof again);
@@ -181,12 +187,7 @@ static void test_cancel_keeps_finished_speeds(void **state) {
   small_model(&m, 20, 90, 0.5); /* 141 speeds: far longer than the cancel */
   bl_error err;
   static tui_worker w;
-  tui_worker_init(&w);
-  tui_job job;
-  memset(&job, 0, sizeof job);
-  job.kind = TUI_JOB_SPECTRUM;
-  assert_int_equal(bl_model_copy(&job.model, &m, &err), 0);
-  assert_int_equal(tui_worker_start(&w, &job, &err), 0);
+  start_spectrum(&w, &m);
   tui_progress pr;
   double t0 = tui_now();
   do {
@@ -344,12 +345,7 @@ static void test_progressive_preview(void **state) {
   small_model(&m, 60, 72, 1); /* 13 speeds: 7 coarse, then 6 */
   bl_error err;
   static tui_worker w;
-  tui_worker_init(&w);
-  tui_job job;
-  memset(&job, 0, sizeof job);
-  job.kind = TUI_JOB_SPECTRUM;
-  assert_int_equal(bl_model_copy(&job.model, &m, &err), 0);
-  assert_int_equal(tui_worker_start(&w, &job, &err), 0);
+  start_spectrum(&w, &m);
   int gen = 0, npre = 0;
   tui_run *pre = NULL;
   double t0 = tui_now();

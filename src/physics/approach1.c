@@ -77,7 +77,7 @@ static void brd_point(void *vp, double x, double w, int onb, const double *B, co
   }
 }
 
-static void a1_contact(const bl_structure *st, int k, double x, double *g, double *g1, double *g2) {
+static int a1_contact(const bl_structure *st, int k, double x, double *g, double *g1, double *g2) {
   (void)k;
   const a1 *p = st->data;
   int nb = st->nb, nr = p->Nr;
@@ -89,6 +89,7 @@ static void a1_contact(const bl_structure *st, int k, double x, double *g, doubl
     c[n] *= kn;
     g2[nb + n] = -kn * kn * s[n];
   }
+  return 0;
 }
 
 static int a1_prepare(bl_solver *s, bl_error *err) {

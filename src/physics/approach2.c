@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "modal.h"
+#include "simd2.h"
 
 typedef struct a2 {
   bl_structure st;
@@ -26,15 +27,16 @@ typedef struct a2 {
   double *tab;      /* ngrid x 3 x nb: M, C, K border columns */
 } a2;
 
-static void a2_border(const bl_structure *st, double x, double *Mc, double *Cc, double *Kc) {
+/* nb a compile-time constant for the default N_b = 6 (a2_border) */
+static inline __attribute__((always_inline)) int border_n(const bl_structure *st, double x, double *Mc, double *Cc,
+                                                          double *Kc, const int nb) {
   const a2 *p = st->data;
-  int nb = st->nb;
   double u = (x - p->x0) * p->ihx;
   if (u < 0 || u > p->ngrid - 1) { /* far from the bridge: no coupling */
     for (int m = 0; m < nb; m++) Mc[m] = Cc[m] = Kc[m] = 0;
-    return;
+    return 1;
   }
-  int i = (int)floor(u);
+  int i = (int)u; /* u >= 0 here: floor */
   if (i > p->ngrid - 2) i = p->ngrid - 2;
   double f = u - i;
   /* Catmull-Rom cubic through rows i-1 .. i+2 (clamped at the ends) */
@@ -44,14 +46,29 @@ static void a2_border(const bl_structure *st, double x, double *Mc, double *Cc, 
          w3 = 0.5 * f3 - 0.5 * f2;
   size_t r = 3 * (size_t)nb;
   const double *a = p->tab + i0 * r, *b = p->tab + i * r, *c = p->tab + (i + 1) * r, *d = p->tab + i3 * r;
-  for (int m = 0; m < nb; m++) {
+  int m = 0;
+  { /* two modes at a time (simd2.h): the same operations per entry */
+    v2d W0 = bc2(w0), W1 = bc2(w1), W2 = bc2(w2), W3 = bc2(w3);
+    for (; m + 1 < nb; m += 2)
+      for (int q = 0; q < 3; q++) {
+        int o = q * nb + m;
+        st2((q == 0 ? Mc : q == 1 ? Cc : Kc) + m, W0 * ld2(a + o) + W1 * ld2(b + o) + W2 * ld2(c + o) + W3 * ld2(d + o));
+      }
+  }
+  for (; m < nb; m++) {
     Mc[m] = w0 * a[m] + w1 * b[m] + w2 * c[m] + w3 * d[m];
     Cc[m] = w0 * a[nb + m] + w1 * b[nb + m] + w2 * c[nb + m] + w3 * d[nb + m];
     Kc[m] = w0 * a[2 * nb + m] + w1 * b[2 * nb + m] + w2 * c[2 * nb + m] + w3 * d[2 * nb + m];
   }
+  return 0;
 }
 
-static void a2_contact(const bl_structure *st, int k, double x, double *g, double *g1, double *g2) {
+static int a2_border(const bl_structure *st, double x, double *Mc, double *Cc, double *Kc) {
+  if (st->nb == 6) return border_n(st, x, Mc, Cc, Kc, 6);
+  return border_n(st, x, Mc, Cc, Kc, st->nb);
+}
+
+static int a2_contact(const bl_structure *st, int k, double x, double *g, double *g1, double *g2) {
   const a2 *p = st->data;
   int nb = st->nb;
   /* sparse: only the bridge part and g[nb + k] are read (engine.h sparse_d).
@@ -59,11 +76,13 @@ static void a2_contact(const bl_structure *st, int k, double x, double *g, doubl
    * border columns are zero and Psi has decayed to e^-18 = 1.5e-8 of its
    * size at the bridge) the axle is not coupled to the bridge modes at all */
   double u = (x - p->x0) * p->ihx;
-  if (u < 0 || u > p->ngrid - 1)
+  int far = u < 0 || u > p->ngrid - 1;
+  if (far)
     for (int m = 0; m < nb; m++) g[m] = g1[m] = g2[m] = 0;
   else
     bl_rail_psi_eval_all(p->base.psi, x, g, g1, g2);
   g[nb + k] = 1.0, g1[nb + k] = 0.0, g2[nb + k] = 0.0;
+  return far;
 }
 
 /* Tabulate the border columns on axle positions x_i = i hx (hx ~ 10 cm,

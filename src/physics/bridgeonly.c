@@ -12,9 +12,10 @@ typedef struct bo {
   bl_modal_base base;
 } bo;
 
-static void bo_contact(const bl_structure *st, int k, double x, double *g, double *g1, double *g2) {
+static int bo_contact(const bl_structure *st, int k, double x, double *g, double *g1, double *g2) {
   (void)k;
   for (int m = 0; m < st->nb; m++) bl_bridge_mode_eval(st->bm, m, x, &g[m], &g1[m], &g2[m]);
+  return 0;
 }
 
 static int bo_prepare(bl_solver *s, bl_error *err) {

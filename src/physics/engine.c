@@ -40,6 +40,10 @@ typedef struct car_blk {
   double Cia[64], Kia[64];                   /* ni x na */
   double Caa[64], Kaa[64];                   /* na x na */
   double ma[8];
+  /* transposed copies for the two-rows-at-a-time products of car_pre */
+  double CiiT[64], KiiT[64];                 /* [b][a] = Cii[a][b] */
+  double CiaT[64], KiaT[64];                 /* na x ni: [l][a] = Cia[a][l] */
+  double CaaT[64], KaaT[64];                 /* [l][k] = Caa[k][l] */
   size_t oa, on, onn;   /* offsets of its blocks in the coefset arrays (ni^2, ni na, na^2 per car) */
 } car_blk;
 
@@ -47,10 +51,12 @@ typedef struct coefset {  /* everything that depends on (cg, cb) */
   double cg, cb;
   double *Alu;           /* per car ni x ni LU (row-major) */
   double *Ainv;          /* per car ni x ni explicit inverse (row-major) */
+  double *AinvT;         /* its transpose */
   int *piv;
   double *YC, *YK;       /* per car ni x na: A^-1 C_ia, A^-1 K_ia */
   double *PC, *PK;       /* per car na x na: C_aa - E Y^C, K_aa - E Y^K */
   double *E;             /* per car na x ni: cg C_ai + cb K_ai */
+  double *ET;            /* its transpose (ni x na) */
   bl_arrow Ahat;         /* M + cg C + cb K (constant part) */
   bl_arrow_lu lu;
   const bl_rail_kernel *kern; /* Approach 1 tables for this (cg, cb), or NULL */
@@ -73,6 +79,13 @@ typedef struct work {
   unsigned char *on;
   double *G, *G1, *G2, *H, *Y;   /* na x nq */
   int *slot;                 /* axle -> row in G (or -1) */
+  /* per slot, sparse contacts only: the bridge part of g, g', g'' (gz), of
+   * h (hz) and the border columns (bz) are exact zeros (an axle far out on
+   * an approach); the loops over the bridge modes are then skipped, which
+   * only leaves out additions of exact zeros */
+  unsigned char *gz, *hz, *bz;
+  int *cm;                   /* per car: its axles on the track (sparse_solve_nb) */
+  unsigned char *cdec;       /* per car: solved without the bridge block (car_block) */
   double *ut, *udt, *uddc;   /* per axle predictor kinematics */
   double *sc, *sk;           /* per axle c_l.q'', k_l.q'' */
   double *ez;                /* nz: A^-1 const_z per car */
@@ -81,7 +94,7 @@ typedef struct work {
   double *T, *Tt, *capx;     /* Approach 1 Woodbury: nq, nb, na rows of na + 1 columns padded to 8 */
   int *cappiv;
   double *bcol, *dense, *dense_b; /* Approach 2 active-set solve */
-  double *zs, *ub, *bm;      /* its per-car blocks: na x (nb + 1), nb x 8, 8 x 8 */
+  double *zs, *ub, *bm;      /* its per-car blocks: na x nbz (nb + 1 rounded up to even), 8 x nb, 8 x 8 */
   int *dense_piv;
   coefset cs0, cs1;
   /* Approach 1 with rail-mode tables (woodbury_kernel): per slot theta, the
@@ -126,13 +139,15 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
   }
   c->Alu = calloc(tot + 1, sizeof(double));
   c->Ainv = calloc(tot + 1, sizeof(double));
+  c->AinvT = calloc(tot + 1, sizeof(double));
+  c->ET = calloc(tna + 1, sizeof(double));
   c->piv = calloc((size_t)w->nz + 1, sizeof(int));
   c->YC = calloc(tna + 1, sizeof(double));
   c->YK = calloc(tna + 1, sizeof(double));
   c->E = calloc(tna + 1, sizeof(double));
   c->PC = calloc(tnn + 1, sizeof(double));
   c->PK = calloc(tnn + 1, sizeof(double));
-  if (!c->Alu || !c->Ainv || !c->piv || !c->YC || !c->YK || !c->E || !c->PC || !c->PK) return -1;
+  if (!c->Alu || !c->Ainv || !c->AinvT || !c->ET || !c->piv || !c->YC || !c->YK || !c->E || !c->PC || !c->PK) return -1;
   if (bl_arrow_alloc(&c->Ahat, st->nb, st->nd) || bl_arrow_lu_alloc(&c->lu, st->nb, st->nd)) return -1;
   size_t oa = 0, on = 0, onn = 0;
   for (int j = 0; j < w->ncar; j++) {
@@ -148,7 +163,7 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
         double e[8];
         for (int a = 0; a < ni; a++) e[a] = a == col;
         bl_lu_solve(ni, A, c->piv + cb_->z0, e);
-        for (int a = 0; a < ni; a++) c->Ainv[oa + (size_t)a * ni + col] = e[a];
+        for (int a = 0; a < ni; a++) c->Ainv[oa + (size_t)a * ni + col] = e[a], c->AinvT[oa + (size_t)col * ni + a] = e[a];
       }
       /* Y = A^-1 [C_ia, K_ia]: column l of each stored contiguously (na x ni) */
       for (int l = 0; l < na; l++)
@@ -158,7 +173,10 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
     }
     /* E (na x ni row-major): eps_k = cg C_ai(k,:) + cb K_ai(k,:), C_ai = C_ia^T */
     for (int k = 0; k < na; k++)
-      for (int a = 0; a < ni; a++) E[k * ni + a] = cg * cb_->Cia[a * na + k] + cb * cb_->Kia[a * na + k];
+      for (int a = 0; a < ni; a++) {
+        E[k * ni + a] = cg * cb_->Cia[a * na + k] + cb * cb_->Kia[a * na + k];
+        c->ET[on + (size_t)a * na + k] = E[k * ni + a];
+      }
     for (int k = 0; k < na; k++)
       for (int l = 0; l < na; l++) {
         double wc = 0, wk = 0;
@@ -186,7 +204,7 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
 }
 
 static void coefset_free(coefset *c) {
-  free(c->kd), free(c->Alu), free(c->Ainv), free(c->piv), free(c->YC), free(c->YK), free(c->E), free(c->PC), free(c->PK);
+  free(c->kd), free(c->Alu), free(c->Ainv), free(c->AinvT), free(c->ET), free(c->piv), free(c->YC), free(c->YK), free(c->E), free(c->PC), free(c->PK);
   bl_arrow_free(&c->Ahat);
   bl_arrow_lu_free(&c->lu);
 }
@@ -201,9 +219,10 @@ static inline void car_offsets(const work *w, int j, size_t *oa, size_t *on, siz
  * track are uncoupled, so the system is solved densely on the active set
  * [q_b, y_k for axles on the track] (nb + nr unknowns), and the inactive
  * SDOFs separately.  Border columns come from st->border per active axle. */
-static void sparse_rhs(work *w, const double *vq, const double *dq) {
+static inline __attribute__((always_inline)) void sparse_rhs(work *w, const double *vq, const double *dq,
+                                                              const int nb) {
   const bl_structure *st = w->st;
-  int nb = st->nb, nd = st->nd;
+  int nd = st->nd;
   const double *QC = st->C.Q, *QK = st->K.Q;
   for (int i = 0; i < nb; i++) {
     double s = 0;
@@ -214,7 +233,7 @@ static void sparse_rhs(work *w, const double *vq, const double *dq) {
   for (int k = 0; k < w->na && k < nd; k++) {
     if (!w->on[k]) continue;
     double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb, *bc = bm + nb, *bk = bc + nb;
-    st->border(st, w->x[k], bm, bc, bk);
+    if ((w->bz[w->slot[k]] = (unsigned char)st->border(st, w->x[k], bm, bc, bk))) continue;
     double yv = vq[nb + k], yd = dq[nb + k], s = 0;
     for (int i = 0; i < nb; i++) {
       w->rhs[i] -= bc[i] * yv + bk[i] * yd;
@@ -237,18 +256,41 @@ static inline __attribute__((always_inline)) void lu_solve_rows(int n, const dou
         X[k * ncol + c] = X[p * ncol + c], X[p * ncol + c] = t;
       }
   }
+  /* two columns at a time (simd2.h), the same operations per column */
   for (int i = 1; i < n; i++)
     for (int j = 0; j < i; j++) {
       double l = A[i * n + j];
-      for (int c = 0; c < ncol; c++) X[i * ncol + c] -= l * X[j * ncol + c];
+      int c = 0;
+      for (; c + 1 < ncol; c += 2) st2(X + i * ncol + c, ld2(X + i * ncol + c) - bc2(l) * ld2(X + j * ncol + c));
+      for (; c < ncol; c++) X[i * ncol + c] -= l * X[j * ncol + c];
     }
   for (int i = n - 1; i >= 0; i--) {
     for (int j = i + 1; j < n; j++) {
       double u = A[i * n + j];
-      for (int c = 0; c < ncol; c++) X[i * ncol + c] -= u * X[j * ncol + c];
+      int c = 0;
+      for (; c + 1 < ncol; c += 2) st2(X + i * ncol + c, ld2(X + i * ncol + c) - bc2(u) * ld2(X + j * ncol + c));
+      for (; c < ncol; c++) X[i * ncol + c] -= u * X[j * ncol + c];
     }
-    for (int c = 0; c < ncol; c++) X[i * ncol + c] /= A[i * n + i];
+    double d = A[i * n + i];
+    int c = 0;
+    for (; c + 1 < ncol; c += 2) st2(X + i * ncol + c, ld2(X + i * ncol + c) / bc2(d));
+    for (; c < ncol; c++) X[i * ncol + c] /= d;
   }
+}
+
+/* y -= a x over n entries (n a compile-time constant where it matters),
+ * two at a time (simd2.h): the same operations per entry */
+static inline __attribute__((always_inline)) void sub_ax(double *y, double a, const double *x, const int n) {
+  int i = 0;
+  for (; i + 1 < n; i += 2) st2(y + i, ld2(y + i) - bc2(a) * ld2(x + i));
+  for (; i < n; i++) y[i] -= a * x[i];
+}
+
+/* y += a x, likewise */
+static inline __attribute__((always_inline)) void add_ax(double *y, double a, const double *x, const int n) {
+  int i = 0;
+  for (; i + 1 < n; i += 2) st2(y + i, ld2(y + i) + bc2(a) * ld2(x + i));
+  for (; i < n; i++) y[i] += a * x[i];
 }
 
 /* One car's block of the active set (sparse_solve_nb): its m SDOFs
@@ -257,8 +299,8 @@ static inline __attribute__((always_inline)) void lu_solve_rows(int n, const dou
  * compile-time constants where sparse_solve_nb dispatches on them. */
 static inline __attribute__((always_inline)) int car_block(work *w, const coefset *c, int j, double *A, double *x,
                                                            double *Zc, const int *act, const int m, const int nb) {
-  int nq = w->nq, nb1 = nb + 1;
-  double *Ub = w->ub;
+  int nq = w->nq, nb1 = (nb + 2) & ~1; /* row length of Zc: nb + 1, even */
+  double *Ub = w->ub;                    /* Ub^T: row a is the column of axle act[a] */
   /* B = D + the car's SDOF coupling depends only on which of its axles are
    * on the track and on (cg, cb): its LU is kept while they do not change */
   unsigned key = 0;
@@ -272,10 +314,8 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
    * bridge terms are exact zeros then. */
   int dec = !w->full_elim;
   for (int a = 0; a < m && dec; a++) {
-    int k = act[a];
-    const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
-    const double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb;
-    for (int i = 0; i < nb && dec; i++) dec = g[i] == 0 && h[i] == 0 && bm[i] == 0 && bm[nb + i] == 0 && bm[2 * nb + i] == 0;
+    int sl = w->slot[act[a]];
+    dec = w->gz[sl] && w->hz[sl] && w->bz[sl];
   }
   for (int a = 0; a < m; a++) {
     int k = act[a];
@@ -287,10 +327,11 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
     else
       for (int i = 0; i < nb; i++) {
         double v = bm[i] + c->cg * bc[i] + c->cb * bk[i];
-        Ub[i * 8 + a] = v;               /* column of axle k in the bridge rows */
+        Ub[a * nb + i] = v;              /* column of axle k in the bridge rows */
         Zc[a * nb1 + i] = v + gk * h[i]; /* row of axle k, bridge columns */
       }
     Zc[a * nb1 + nb] = w->rhs[nb + k];
+    for (int i = nb + 1; i < nb1; i++) Zc[a * nb1 + i] = 0; /* padding */
     if (fresh)
       for (int b = 0; b < m; b++) Bm[a * m + b] = (a == b ? c->Ahat.D[k] : 0) + gk * h[nb + act[b]];
   }
@@ -305,22 +346,24 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
     lu_solve_rows(m, Bm, piv, z, 1);
     for (int a = 0; a < m; a++) Zc[a * nb1 + nb] = z[a];
     if (w->n_dec) ++*w->n_dec;
+    w->cdec[j] = 1;
     return 0;
   }
+  w->cdec[j] = 0;
   for (int a = 0; a < m; a++) { /* + sum_k g_k (bridge) h_k[l] in the column of axle l */
+    if (w->gz[w->slot[act[a]]]) continue;
     const double *g = w->G + (size_t)w->slot[act[a]] * nq, *h = w->H + (size_t)w->slot[act[a]] * nq;
     for (int b = 0; b < m; b++) {
       double hl = h[nb + act[b]];
-      if (hl != 0)
-        for (int i = 0; i < nb; i++) Ub[i * 8 + b] += g[i] * hl;
+      if (hl != 0) add_ax(Ub + b * nb, hl, g, nb);
     }
   }
   lu_solve_rows(m, Bm, piv, Zc, nb1);
   for (int a = 0; a < m; a++) { /* A -= Ub Zc, x -= Ub z: row a of Zc at a time (unit stride) */
     const double *za = Zc + a * nb1;
     for (int i = 0; i < nb; i++) {
-      double u = Ub[i * 8 + a];
-      for (int col = 0; col < nb; col++) A[i * nb + col] -= u * za[col];
+      double u = Ub[a * nb + i];
+      sub_ax(A + i * nb, u, za, nb);
       x[i] -= u * za[nb];
     }
   }
@@ -338,19 +381,19 @@ static inline __attribute__((always_inline)) int car_block(work *w, const coefse
 static inline __attribute__((always_inline)) int sparse_solve_nb(work *w, const coefset *c, double *qdd,
                                                                   const int nb) {
   const bl_structure *st = w->st;
-  int nd = st->nd, nq = w->nq, nb1 = nb + 1;
+  int nd = st->nd, nq = w->nq, nb1 = (nb + 2) & ~1; /* as in car_block */
   double *A = w->dense, *x = w->dense_b, *Z = w->zs;
   const double *QA = c->Ahat.Q;
   for (int i = 0; i < nb * nb; i++) A[i] = QA[i];
   for (int i = 0; i < nb; i++) x[i] = w->rhs[i];
   /* bridge-bridge part of G H^T */
   for (int k = 0; k < w->na; k++) {
-    if (!w->on[k]) continue;
+    if (!w->on[k] || w->gz[w->slot[k]]) continue;
     const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
     for (int i = 0; i < nb; i++) {
       double gi = g[i];
       if (gi == 0) continue;
-      for (int j = 0; j < nb; j++) A[i * nb + j] += gi * h[j];
+      add_ax(A + i * nb, gi, h, nb);
     }
   }
   size_t zo = 0;
@@ -359,6 +402,7 @@ static inline __attribute__((always_inline)) int sparse_solve_nb(work *w, const 
     int act[8], m = 0;
     for (int l = cb->ax0; l < cb->ax0 + cb->na && l < nd; l++)
       if (w->on[l]) act[m++] = l;
+    w->cm[j] = m;
     if (m == 0) continue;
     double *Zc = Z + zo; /* m rows of nb + 1: B^-1 [L_b | rhs_p] */
     int rc;
@@ -377,20 +421,22 @@ static inline __attribute__((always_inline)) int sparse_solve_nb(work *w, const 
     bl_lu_solve_inl(nb, A, w->dense_piv, x);
   }
   for (int i = 0; i < nb; i++) qdd[i] = x[i];
-  for (int j = 0; j < nd; j++) qdd[nb + j] = w->rhs[nb + j] / c->Ahat.D[j];
-  /* back-substitution per car: y = B^-1 rhs_p - B^-1 L_b q_b'' */
+  for (int j = 0; j < nd; j++)
+    if (j >= w->na || !w->on[j]) qdd[nb + j] = w->rhs[nb + j] / c->Ahat.D[j];
+  /* back-substitution per car: y = B^-1 rhs_p - B^-1 L_b q_b'' (the second
+   * term is exactly zero for a car solved without the bridge block) */
   zo = 0;
   for (int j = 0; j < w->ncar; j++) {
     const car_blk *cb = &w->cars[j];
-    int m = 0;
-    for (int l = cb->ax0; l < cb->ax0 + cb->na && l < nd; l++) m += w->on[l];
+    int m = w->cm[j];
     if (m == 0) continue;
     const double *Zc = Z + zo;
-    int a = 0;
+    int a = 0, dec = w->cdec[j];
     for (int l = cb->ax0; l < cb->ax0 + cb->na && l < nd; l++) {
       if (!w->on[l]) continue;
       double y = Zc[a * nb1 + nb];
-      for (int i = 0; i < nb; i++) y -= Zc[a * nb1 + i] * x[i];
+      if (!dec)
+        for (int i = 0; i < nb; i++) y -= Zc[a * nb1 + i] * x[i];
       qdd[nb + l] = y;
       a++;
     }
@@ -619,6 +665,35 @@ static inline __attribute__((always_inline)) void car_pre(work *w, const coefset
   size_t oa, on, onn;
   car_offsets(w, j, &oa, &on, &onn);
   double *e = w->ez + cb_->z0, f[8];
+  if ((ni & 1) == 0 && (nac & 1) == 0) {
+    /* two rows at a time (simd2.h) from the transposed copies: each lane
+     * sees the operations of the scalar loops below, in the same order */
+    const double *vzz = vz + cb_->z0, *dzz = dz + cb_->z0, *udt = w->udt + a0, *ut = w->ut + a0;
+    for (int a = 0; a < ni; a += 2) {
+      v2d sum = {0, 0};
+      for (int b = 0; b < ni; b++)
+        sum += ld2(cb_->CiiT + b * ni + a) * bc2(vzz[b]) + ld2(cb_->KiiT + b * ni + a) * bc2(dzz[b]);
+      for (int l = 0; l < nac; l++)
+        sum += ld2(cb_->CiaT + l * ni + a) * bc2(udt[l]) + ld2(cb_->KiaT + l * ni + a) * bc2(ut[l]);
+      st2(f + a, sum);
+    }
+    for (int a = 0; a < ni; a += 2) {
+      v2d sum = {0, 0};
+      for (int b = 0; b < ni; b++) sum += ld2(c->AinvT + oa + (size_t)b * ni + a) * bc2(f[b]);
+      st2(e + a, sum);
+    }
+    for (int k = 0; k < nac; k += 2) {
+      int K = a0 + k;
+      v2d ck = ld2(w->mass + K) * ld2(w->uddc + K);
+      for (int l = 0; l < nac; l++)
+        ck += ld2(cb_->CaaT + l * nac + k) * bc2(udt[l]) + ld2(cb_->KaaT + l * nac + k) * bc2(ut[l]);
+      for (int a = 0; a < ni; a++)
+        ck += ld2(cb_->Cia + a * nac + k) * bc2(vzz[a]) + ld2(cb_->Kia + a * nac + k) * bc2(dzz[a]) -
+              ld2(c->ET + on + (size_t)a * nac + k) * bc2(e[a]);
+      st2(w->kap + K, ck);
+    }
+    return;
+  }
   for (int a = 0; a < ni; a++) {
     double sum = 0;
     for (int b = 0; b < ni; b++)
@@ -649,6 +724,16 @@ static inline __attribute__((always_inline)) void car_post(work *w, const coefse
                                                            double *zdd, const int ni, const int nac) {
   size_t on = cb_->on;
   int a0 = cb_->ax0;
+  if ((ni & 1) == 0) { /* two rows at a time, as in car_pre */
+    for (int a = 0; a < ni; a += 2) {
+      v2d sum = ld2(w->ez + cb_->z0 + a);
+      for (int l = 0; l < nac; l++)
+        sum += ld2(c->YC + on + (size_t)l * ni + a) * bc2(w->sc[a0 + l]) +
+               ld2(c->YK + on + (size_t)l * ni + a) * bc2(w->sk[a0 + l]);
+      st2(zdd + cb_->z0 + a, -sum);
+    }
+    return;
+  }
   for (int a = 0; a < ni; a++) {
     double sum = w->ez[cb_->z0 + a];
     for (int l = 0; l < nac; l++)
@@ -657,8 +742,11 @@ static inline __attribute__((always_inline)) void car_post(work *w, const coefse
   }
 }
 
-/* The core operation: accelerations a = [q'', z''] for predictors (dt, vt). */
-static int accel(work *w, coefset *c, double t, const double *dt_, const double *vt, double *acc) {
+/* The core operation: accelerations a = [q'', z''] for predictors (dt, vt).
+ * sp = w->sp and nbc = w->nb, as compile-time constants for Approach 2
+ * with the default N_b = 6 (accel). */
+static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, double t, const double *dt_,
+                                                         const double *vt, double *acc, const int sp, const int nbc) {
   const bl_structure *st = w->st;
   const bl_solver *s = w->s;
   int nq = w->nq, nz = w->nz, na = w->na;
@@ -684,7 +772,8 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
     w->slot[k] = -1;
     if (w->on[k]) {
       w->slot[k] = nr;
-      st->contact(st, k, x, w->G + (size_t)nr * nq, w->G1 + (size_t)nr * nq, w->G2 + (size_t)nr * nq);
+      double *g = w->G + (size_t)nr * nq, *g1 = w->G1 + (size_t)nr * nq, *g2 = w->G2 + (size_t)nr * nq;
+      w->gz[nr] = (unsigned char)st->contact(st, k, x, g, g1, g2);
       if (c->kern) {
         double th = c->kern->k1 * (x - c->kern->x0);
         w->kth[nr] = th < 0 ? 0 : (th > M_PI ? M_PI : th);
@@ -695,7 +784,7 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
   }
   /* 2. structure operator for this time; rhs = sum_on g_k P_st,k - C vq - K dq */
   if (st->border) {
-    sparse_rhs(w, vq, dq);
+    sparse_rhs(w, vq, dq, nbc);
   } else {
     bl_arrow_matvec2(&st->C, vq, &st->K, dq, w->rhs);
     for (int i = 0; i < nq; i++) w->rhs[i] = -w->rhs[i];
@@ -703,9 +792,10 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
   for (int k = 0; k < na && !c->kern; k++) /* (woodbury_kernel adds g_k (P_st,k - kappa_k) itself) */
     if (w->on[k]) {
       const double *g = w->G + (size_t)w->slot[k] * nq;
-      int n = w->sp ? w->nb : nq;
-      for (int i = 0; i < n; i++) w->rhs[i] += g[i] * w->Pst[k];
-      if (w->sp) w->rhs[w->nb + k] += g[w->nb + k] * w->Pst[k];
+      int n = sp ? nbc : nq;
+      if (!sp || !w->gz[w->slot[k]])
+        for (int i = 0; i < n; i++) w->rhs[i] += g[i] * w->Pst[k];
+      if (sp) w->rhs[nbc + k] += g[nbc + k] * w->Pst[k];
     }
   /* 3. axle predictor kinematics */
   for (int k = 0; k < na; k++) {
@@ -714,9 +804,11 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
                    *g2 = w->G2 + (size_t)w->slot[k] * nq;
       /* the five products in one pass, each as two interleaved partial sums
        * (independent additions: the loop is not bound by their latency) */
-      int n = w->sp ? w->nb : nq, i = 0;
+      int n = sp ? nbc : nq, i = 0;
       double gd = 0, gv = 0, g1d = 0, g1v = 0, g2d = 0, hd = 0, hv = 0, h1d = 0, h1v = 0, h2d = 0;
-      {
+      if (sp && w->gz[w->slot[k]])
+        i = n; /* the sums of exact zeros */
+      else {
         v2d sd = {0, 0}, sv = {0, 0}, s1d = {0, 0}, s1v = {0, 0}, s2d = {0, 0};
         for (; i + 1 < n; i += 2) {
           v2d a = ld2(g + i), a1 = ld2(g1 + i), a2 = ld2(g2 + i), x = ld2(dq + i), y = ld2(vq + i);
@@ -730,7 +822,7 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
         g1d += g1[i] * dq[i], g1v += g1[i] * vq[i], g2d += g2[i] * dq[i];
       }
       gd += hd, gv += hv, g1d += h1d, g1v += h1v, g2d += h2d;
-      if (w->sp) gd += g[w->nb + k] * dq[w->nb + k], gv += g[w->nb + k] * vq[w->nb + k];
+      if (sp) gd += g[nbc + k] * dq[nbc + k], gv += g[nbc + k] * vq[nbc + k];
       w->ut[k] = gd + w->r0[k];
       w->udt[k] = gv + vc * g1d + v * w->r1[k];
       w->uddc[k] = 2 * vc * g1v + vc * vc * g2d + v * v * w->r2[k];
@@ -758,10 +850,10 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
     if (!w->on[k]) continue;
     int sl = w->slot[k];
     const double *g = w->G + (size_t)sl * nq, *g1 = w->G1 + (size_t)sl * nq, *g2 = w->G2 + (size_t)sl * nq;
-    int nlen = w->sp ? w->nb : nq, nb = w->nb;
-    if (!c->kern)
+    int nlen = sp ? nbc : nq, nb = nbc, gz = sp && w->gz[sl];
+    if (!c->kern && !gz)
       for (int i = 0; i < nlen; i++) w->rhs[i] -= g[i] * w->kap[k];
-    if (w->sp) w->rhs[nb + k] -= g[nb + k] * w->kap[k];
+    if (sp) w->rhs[nb + k] -= g[nb + k] * w->kap[k];
     double mk = w->mass[k];
     if (c->kern) { /* h_k as a combination of the partners' contact vectors */
       int j = w->axle_car[k], ne = 1;
@@ -785,11 +877,19 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
       continue;
     }
     double *h = w->H + (size_t)sl * nq;
-    for (int i = 0; i < nlen; i++) h[i] = mk * (g[i] + 2 * vc * c->cg * g1[i] + vc * vc * c->cb * g2[i]);
+    if (gz)
+      for (int i = 0; i < nlen; i++) h[i] = 0;
+    else {
+      double c1 = 2 * vc * c->cg, c2 = vc * vc * c->cb;
+      int i = 0; /* two entries at a time (simd2.h), the same operations per entry */
+      for (; i + 1 < nlen; i += 2)
+        st2(h + i, bc2(mk) * (ld2(g + i) + bc2(c1) * ld2(g1 + i) + bc2(c2) * ld2(g2 + i)));
+      for (; i < nlen; i++) h[i] = mk * (g[i] + c1 * g1[i] + c2 * g2[i]);
+    }
     int j = w->axle_car[k];
     car_blk *cb_ = &w->cars[j];
     int nac = cb_->na, a0 = cb_->ax0, kl = k - a0;
-    if (w->sp) {
+    if (sp) {
       for (int l = 0; l < nac; l++) h[nb + a0 + l] = 0;
       h[nb + k] = mk * g[nb + k];
     }
@@ -805,16 +905,21 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
       if (!w->on[L]) continue;
       double pc = c->PC[onn + (size_t)kl * nac + l], pk = c->PK[onn + (size_t)kl * nac + l];
       if (pc == 0 && pk == 0) continue;
-      gl[np] = w->G + (size_t)w->slot[L] * nq, gl1[np] = w->G1 + (size_t)w->slot[L] * nq;
+      const double *gL = w->G + (size_t)w->slot[L] * nq;
+      if (sp) h[nb + L] += (pc * c->cg + pk * c->cb) * gL[nb + L];
+      if (sp && w->gz[w->slot[L]]) continue; /* adds exact zeros to the bridge part */
+      gl[np] = gL, gl1[np] = w->G1 + (size_t)w->slot[L] * nq;
       pcl[np] = pc, pkl[np] = pk, np++;
-      if (w->sp) h[nb + L] += (pc * c->cg + pk * c->cb) * gl[np - 1][nb + L];
     }
+    if (sp) w->hz[sl] = (unsigned char)(gz && np == 0);
     double vcb = vc * c->cb, al[8], be[8];
     for (int q = 0; q < np; q++) al[q] = pcl[q] * c->cg + pkl[q] * c->cb, be[q] = pcl[q] * vcb;
     for (int q = 0; q < np; q++) { /* partner by partner: the loop over i is unit-stride */
       const double *a = gl[q], *b = gl1[q];
       double aq = al[q], bq = be[q];
-      for (int i = 0; i < nlen; i++) h[i] += aq * a[i] + bq * b[i];
+      int i = 0;
+      for (; i + 1 < nlen; i += 2) st2(h + i, ld2(h + i) + (bc2(aq) * ld2(a + i) + bc2(bq) * ld2(b + i)));
+      for (; i < nlen; i++) h[i] += aq * a[i] + bq * b[i];
     }
   }
   /* 6. Woodbury: (Ahat + G H^T) q'' = rhs; Approach 2: dense on the active set */
@@ -830,13 +935,13 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
     if (w->on[k]) {
       int sl = w->slot[k];
       const double *g = w->G + (size_t)sl * nq, *g1 = w->G1 + (size_t)sl * nq, *g2 = w->G2 + (size_t)sl * nq;
-      int n = w->sp ? w->nb : nq;
+      int n = sp ? nbc : nq;
       double gq = 0, g1q = 0, g2q = 0; /* gdot, g1dot, g1dot in one pass */
       if (c->kern)
         gq = w->kq[nr + sl], g1q = w->kq[2 * nr + sl], g2q = w->kq[3 * nr + sl];
-      else
+      else if (!sp || !w->gz[sl])
         for (int i = 0; i < n; i++) gq += g[i] * qdd[i], g1q += g1[i] * qdd[i], g2q += g2[i] * qdd[i];
-      if (w->sp) gq += g[w->nb + k] * qdd[w->nb + k];
+      if (sp) gq += g[nbc + k] * qdd[nbc + k];
       w->sc[k] = c->cg * gq + vc * c->cb * g1q;
       w->sk[k] = c->cb * gq;
       w->uddc[k] += gq + 2 * vc * c->cg * g1q + vc * vc * c->cb * g2q; /* now the full u'' (for P) */
@@ -875,6 +980,12 @@ static int accel(work *w, coefset *c, double t, const double *dt_, const double 
   return 0;
 }
 
+static int accel(work *w, coefset *c, double t, const double *dt_, const double *vt, double *acc) {
+  if (w->sp && w->nb == 6) return accel_t(w, c, t, dt_, vt, acc, 1, 6);
+  if (w->sp) return accel_t(w, c, t, dt_, vt, acc, 1, w->nb);
+  return accel_t(w, c, t, dt_, vt, acc, 0, w->nb);
+}
+
 /* ---- set-up of the train blocks ----------------------------------------- */
 static int cars_init(work *w) {
   const bl_solver *s = w->s;
@@ -906,6 +1017,12 @@ static int cars_init(work *w) {
       for (int k = 0; k < na; k++)
         for (int l = 0; l < na; l++) b->Caa[k * na + l] = C[(ni + k) * n + ni + l], b->Kaa[k * na + l] = K[(ni + k) * n + ni + l];
       for (int k = 0; k < na; k++) b->ma[k] = M[(ni + k) * n + ni + k];
+      for (int a = 0; a < ni; a++)
+        for (int c = 0; c < ni; c++) b->CiiT[c * ni + a] = b->Cii[a * ni + c], b->KiiT[c * ni + a] = b->Kii[a * ni + c];
+      for (int a = 0; a < ni; a++)
+        for (int l = 0; l < na; l++) b->CiaT[l * ni + a] = b->Cia[a * na + l], b->KiaT[l * ni + a] = b->Kia[a * na + l];
+      for (int k = 0; k < na; k++)
+        for (int l = 0; l < na; l++) b->CaaT[l * na + k] = b->Caa[k * na + l], b->KaaT[l * na + k] = b->Kaa[k * na + l];
     }
     b->z0 = z0;
     z0 += b->ni;
@@ -927,7 +1044,7 @@ static int cars_init(work *w) {
 
 static void work_free(work *w) {
   free(w->cars), free(w->idle), free(w->axle_car), free(w->mass), free(w->dyn);
-  free(w->x), free(w->r0), free(w->r1), free(w->r2), free(w->on);
+  free(w->x), free(w->r0), free(w->r1), free(w->r2), free(w->on), free(w->gz), free(w->hz), free(w->bz);
   free(w->G), free(w->G1), free(w->G2), free(w->H), free(w->Y), free(w->slot);
   free(w->ut), free(w->udt), free(w->uddc), free(w->sc), free(w->sk), free(w->ez), free(w->kap);
   free(w->rhs), free(w->tmpq), free(w->cap), free(w->capb), free(w->cappiv);
@@ -937,7 +1054,7 @@ static void work_free(work *w) {
   free(w->P), free(w->wpt), free(w->apt), free(w->phi);
   free(w->kth), free(w->kW), free(w->kscr), free(w->ky0), free(w->kz), free(w->kp), free(w->kq);
   free(w->ka0), free(w->ka1), free(w->ka2), free(w->kl), free(w->kn), free(w->kax);
-  free(w->bmlu), free(w->bmpiv), free(w->bmkey), free(w->bmcs);
+  free(w->bmlu), free(w->bmpiv), free(w->bmkey), free(w->bmcs), free(w->cm), free(w->cdec);
   coefset_free(&w->cs0), coefset_free(&w->cs1);
 }
 
@@ -960,11 +1077,14 @@ static int record(work *w, const bl_recorder *rec, double t, const double *q, co
 /* all entries finite: a NaN or infinity makes the sum of the magnitudes
  * non-finite (so does an overflow of that sum, above 1e308: diverged too) */
 static int finite_vec(const double *x, int n) {
-  double s0 = 0, s1 = 0;
+  /* x * 0 is 0 for finite x and NaN for an infinity or a NaN: the sum is
+   * NaN exactly when an entry is not finite (and cannot overflow) */
+  v2d s = {0, 0}, z = {0, 0};
   int i = 0;
-  for (; i + 1 < n; i += 2) s0 += fabs(x[i]), s1 += fabs(x[i + 1]);
-  for (; i < n; i++) s0 += fabs(x[i]);
-  return isfinite(s0 + s1);
+  for (; i + 1 < n; i += 2) s += ld2(x + i) * z;
+  double t = s[0] + s[1];
+  for (; i < n; i++) t += x[i] * 0.0;
+  return !isnan(t);
 }
 
 int bl_engine_run(const bl_solver *s, const bl_structure *st, double v, const bl_run_opts *opt,
@@ -997,6 +1117,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   w.x = calloc(nan_, sizeof(double)), w.r0 = calloc(nan_, sizeof(double));
   w.r1 = calloc(nan_, sizeof(double)), w.r2 = calloc(nan_, sizeof(double));
   w.on = calloc(nan_, 1), w.slot = calloc(nan_, sizeof(int));
+  w.gz = calloc(nan_, 1), w.hz = calloc(nan_, 1), w.bz = calloc(nan_, 1);
   w.G = calloc(gq, sizeof(double)), w.G1 = calloc(gq, sizeof(double)), w.G2 = calloc(gq, sizeof(double));
   w.H = calloc(gq, sizeof(double)), w.Y = calloc(gq, sizeof(double));
   w.ut = calloc(nan_, sizeof(double)), w.udt = calloc(nan_, sizeof(double)), w.uddc = calloc(nan_, sizeof(double));
@@ -1012,14 +1133,14 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
     w.bcol = calloc(nan_ * 3 * ((size_t)st->nb + 1), sizeof(double));
     w.dense = calloc(nn * nn, sizeof(double)), w.dense_b = calloc(nn, sizeof(double));
     w.dense_piv = calloc(nn, sizeof(int));
-    w.zs = calloc(nan_ * ((size_t)st->nb + 1), sizeof(double));
+    w.zs = calloc(nan_ * ((size_t)st->nb + 2), sizeof(double));
     w.ub = calloc((size_t)st->nb * 8 + 1, sizeof(double)), w.bm = calloc(64, sizeof(double));
   }
   w.npts = opt->npoints;
   w.wpt = calloc((size_t)w.npts + 1, sizeof(double)), w.apt = calloc((size_t)w.npts + 1, sizeof(double));
   w.phi = calloc((size_t)w.npts * st->nb + 1, sizeof(double));
   double *d = NULL, *vel = NULL, *a = NULL, *dt_ = NULL, *vt = NULL, *k1 = NULL, *k2 = NULL, *k3 = NULL, *k4 = NULL;
-  if (!w.axle_car || !w.mass || !w.x || !w.G || !w.H || !w.Y || !w.cap || !w.phi || !w.P || !w.bcol || !w.T ||
+  if (!w.axle_car || !w.mass || !w.x || !w.gz || !w.hz || !w.bz || !w.G || !w.H || !w.Y || !w.cap || !w.phi || !w.P || !w.bcol || !w.T ||
       !w.Tt || !w.capx ||
       !w.dense || !w.dense_b || !w.dense_piv || !w.zs || !w.ub || !w.bm) {
     rc = bl_error_set(err, BL_ENOMEM, "out of memory (integrator workspace)");
@@ -1036,7 +1157,8 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   w.ez = calloc((size_t)w.nz + 1, sizeof(double));
   w.bmlu = calloc(64 * ((size_t)w.ncar + 1), sizeof(double)), w.bmpiv = calloc(8 * ((size_t)w.ncar + 1), sizeof(int));
   w.bmkey = calloc((size_t)w.ncar + 1, sizeof(unsigned)), w.bmcs = calloc((size_t)w.ncar + 1, sizeof(coefset *));
-  if (!w.bmlu || !w.bmpiv || !w.bmkey || !w.bmcs) {
+  w.cm = calloc((size_t)w.ncar + 1, sizeof(int)), w.cdec = calloc((size_t)w.ncar + 1, 1);
+  if (!w.bmlu || !w.bmpiv || !w.bmkey || !w.bmcs || !w.cm || !w.cdec) {
     rc = bl_error_set(err, BL_ENOMEM, "out of memory (train blocks)");
     goto done;
   }
@@ -1105,14 +1227,34 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   wref *= pow(s->model.bridge.L, 3) / (48.0 * s->model.bridge.EI);
   for (long step = 1; step <= nsteps; step++) {
     double t0 = (step - 1) * dt, t1 = step * dt;
-    int bad = 0;
+    int bad = 0, fin = -1; /* fin: d and a finite (1), not (0), not yet known (-1) */
     if (!rk4) {
-      for (int i = 0; i < n; i++) {
+      /* two entries at a time (simd2.h), the same operations per entry */
+      const v2d c0 = bc2(dt), c1 = bc2(dt * dt * (0.5 - beta)), c2 = bc2(dt * (1 - gamma));
+      const v2d c3 = bc2(beta * dt * dt), c4 = bc2(gamma * dt), zero = {0, 0};
+      int i = 0;
+      for (; i + 1 < n; i += 2) {
+        v2d ai = ld2(a + i);
+        st2(dt_ + i, ld2(d + i) + c0 * ld2(vel + i) + c1 * ai);
+        st2(vt + i, ld2(vel + i) + c2 * ai);
+      }
+      for (; i < n; i++) {
         dt_[i] = d[i] + dt * vel[i] + dt * dt * (0.5 - beta) * a[i];
         vt[i] = vel[i] + dt * (1 - gamma) * a[i];
       }
       bad = accel(&w, &w.cs1, t1, dt_, vt, a);
-      for (int i = 0; i < n; i++) d[i] = dt_[i] + beta * dt * dt * a[i], vel[i] = vt[i] + gamma * dt * a[i];
+      v2d chk = zero; /* x * 0 is NaN exactly for a non-finite x (finite_vec) */
+      for (i = 0; i + 1 < n; i += 2) {
+        v2d ai = ld2(a + i), di = ld2(dt_ + i) + c3 * ai;
+        st2(d + i, di), st2(vel + i, ld2(vt + i) + c4 * ai);
+        chk += di * zero + ai * zero;
+      }
+      double ck = chk[0] + chk[1];
+      for (; i < n; i++) {
+        d[i] = dt_[i] + beta * dt * dt * a[i], vel[i] = vt[i] + gamma * dt * a[i];
+        ck += d[i] * 0.0 + a[i] * 0.0;
+      }
+      fin = !isnan(ck);
     } else {
       /* classical RK4 on y = (d, v); a at t0 is known (FSAL) */
       double h = dt;
@@ -1141,7 +1283,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
                         v, t1, qsum, wref, dt);
       goto done;
     }
-    if (bad || !finite_vec(d, n) || !finite_vec(a, n)) {
+    if (bad || (fin < 0 ? !finite_vec(d, n) || !finite_vec(a, n) : !fin)) {
       rc = bl_error_set(err, BL_ENUM,
                         "time integration diverged at speed %g m/s, t = %.6f s (non-finite state); try a smaller "
                         "solver.dt (now %g s)",

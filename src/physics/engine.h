@@ -59,11 +59,15 @@ struct bl_structure {
   int nb, nd, nq;
   bl_arrow M, C, K;          /* constant parts (border of A2 left zero) */
   /* Approach 2: border column of the SDOF of axle k at position x (nb each),
-   * NULL when the matrices are constant. */
-  void (*border)(const bl_structure *st, double x, double *Mcol, double *Ccol, double *Kcol);
+   * NULL when the matrices are constant.  Returns 1 when it set all three
+   * columns to exact zeros (no coupling at x), else 0 (possibly non-zero). */
+  int (*border)(const bl_structure *st, double x, double *Mcol, double *Ccol, double *Kcol);
   /* w_r (or w_b for the bridge-only model) at the contact of axle k at x:
-   * g, g' = dg/dx, g'' (each nq, dense, caller-zeroed not required). */
-  void (*contact)(const bl_structure *st, int k, double x, double *g, double *g1, double *g2);
+   * g, g' = dg/dx, g'' (each nq, dense, caller-zeroed not required).
+   * Returns 1 when it set the bridge parts (entries 0 .. nb-1) of g, g', g''
+   * to exact zeros, else 0 (possibly non-zero); the engine then skips the
+   * products with them, which only leaves out additions of zeros. */
+  int (*contact)(const bl_structure *st, int k, double x, double *g, double *g1, double *g2);
   double x_lo, x_hi;         /* axles couple while x_lo <= x_k <= x_hi */
   int sparse_d;              /* contact d-part is g[nb + k] only, g' = g'' = 0 there (Approach 2);
                               * required with a moving border */

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "ballast/rail.h"
+#include "simd2.h"
 
 double bl_rail_beta(const bl_model *m) { return pow(m->ballast.kz / (4.0 * m->rail.EI), 0.25); }
 
@@ -48,7 +49,7 @@ double complex bl_rail_mode_mass(const bl_model *m, int n) {
 }
 
 /* ---- Psi^(m): cubic Hermite FE solution of eq. (26) ---------------------- */
-static void hermite(double t, double h, double N[4], double dN[4], double d2N[4]) {
+static inline void hermite(double t, double h, double N[4], double dN[4], double d2N[4]) {
   /* on [0, h], t in [0, 1]; DOFs (w0, w0', w1, w1') */
   double t2 = t * t, t3 = t2 * t, ih = 1.0 / h;
   N[0] = 1 - 3 * t2 + 2 * t3, N[1] = h * (t - 2 * t2 + t3), N[2] = 3 * t2 - 2 * t3, N[3] = h * (-t2 + t3);
@@ -62,7 +63,7 @@ static const double G4W[4] = {0.3478548451374538, 0.6521451548625461, 0.65214515
 
 /* element index and local coordinate for x */
 /* element index and local coordinate for x (mesh uniform on each segment) */
-static int locate(const bl_rail_psi *p, double x, double *t, double *h) {
+static inline int locate(const bl_rail_psi *p, double x, double *t, double *h) {
   double L0 = -p->x0, Lb = p->x1 - L0;
   int e;
   if (x < 0) e = (int)((x - p->x0) * p->e1);
@@ -94,8 +95,11 @@ void bl_rail_psi_eval(const bl_rail_psi *p, int m, double x, double *v, double *
   if (d2) *d2 = d2N[0] * u0 + d2N[1] * u1 + d2N[2] * u2 + d2N[3] * u3;
 }
 
-void bl_rail_psi_eval_all(const bl_rail_psi *p, double x, double *v, double *d1, double *d2) {
-  int nm = p->nmodes;
+/* the value and derivatives of all nm modes at x; nm a compile-time
+ * constant for the default N_b = 6 (bl_rail_psi_eval_all), so that the loop
+ * over the modes is unrolled; the same operations in the same order */
+static inline __attribute__((always_inline)) void eval_all_n(const bl_rail_psi *p, double x, double *v, double *d1,
+                                                             double *d2, const int nm) {
   if (x < p->x0 || x > p->x1) {
     for (int m = 0; m < nm; m++) v[m] = d1[m] = d2[m] = 0;
     return;
@@ -104,12 +108,31 @@ void bl_rail_psi_eval_all(const bl_rail_psi *p, double x, double *v, double *d1,
   int e = locate(p, x, &t, &h);
   hermite(t, h, N, dN, d2N);
   const double *u = p->val + (size_t)2 * e * nm;
-  for (int m = 0; m < nm; m++) {
+  int m = 0;
+  { /* two modes at a time (simd2.h): the same operations per entry */
+    v2d N0 = bc2(N[0]), N1 = bc2(N[1]), N2 = bc2(N[2]), N3 = bc2(N[3]);
+    v2d D0 = bc2(dN[0]), D1 = bc2(dN[1]), D2 = bc2(dN[2]), D3 = bc2(dN[3]);
+    v2d E0 = bc2(d2N[0]), E1 = bc2(d2N[1]), E2 = bc2(d2N[2]), E3 = bc2(d2N[3]);
+    for (; m + 1 < nm; m += 2) {
+      v2d u0 = ld2(u + m), u1 = ld2(u + nm + m), u2 = ld2(u + 2 * nm + m), u3 = ld2(u + 3 * nm + m);
+      st2(v + m, N0 * u0 + N1 * u1 + N2 * u2 + N3 * u3);
+      st2(d1 + m, D0 * u0 + D1 * u1 + D2 * u2 + D3 * u3);
+      st2(d2 + m, E0 * u0 + E1 * u1 + E2 * u2 + E3 * u3);
+    }
+  }
+  for (; m < nm; m++) {
     double u0 = u[m], u1 = u[nm + m], u2 = u[2 * nm + m], u3 = u[3 * nm + m];
     v[m] = N[0] * u0 + N[1] * u1 + N[2] * u2 + N[3] * u3;
     d1[m] = dN[0] * u0 + dN[1] * u1 + dN[2] * u2 + dN[3] * u3;
     d2[m] = d2N[0] * u0 + d2N[1] * u1 + d2N[2] * u2 + d2N[3] * u3;
   }
+}
+
+void bl_rail_psi_eval_all(const bl_rail_psi *p, double x, double *v, double *d1, double *d2) {
+  if (p->nmodes == 6)
+    eval_all_n(p, x, v, d1, d2, 6);
+  else
+    eval_all_n(p, x, v, d1, d2, p->nmodes);
 }
 
 void bl_rail_psi_free(bl_rail_psi *p) {

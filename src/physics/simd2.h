@@ -16,4 +16,10 @@ static inline v2d ld2(const double *p) {
   return v;
 }
 
+/* unaligned store of v to p[0], p[1] */
+static inline void st2(double *p, v2d v) { memcpy(p, &v, sizeof v); }
+
+/* v2d with both lanes x */
+static inline v2d bc2(double x) { return (v2d){x, x}; }
+
 #endif

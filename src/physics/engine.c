@@ -113,6 +113,8 @@ typedef struct work {
   int full_elim;             /* bl_engine_extra.full_elimination */
   long *n_dec;               /* bl_engine_extra.n_decoupled */
   unsigned char *idle;       /* per car: not integrated in this call (car_idle) */
+  unsigned char *gone;       /* per car: has left the track for good, with no_forces (car_idle case 2;
+                              * the axle positions only grow with t from call to call) */
   double *wpt, *apt, *phi;   /* output points */
   int npts;
 } work;
@@ -459,13 +461,11 @@ static int sparse_solve(work *w, const coefset *c, int nr, double *qdd) {
  * waiting before A), since then its accelerations are exactly zero, and
  * (2) once it has left the track at the far end when the recorder does not
  * use the contact forces (its state is then no longer used). */
-static int car_idle(const work *w, const car_blk *cb, const double *dz, const double *vz) {
-  int gone = w->no_forces;
-  for (int k = cb->ax0; k < cb->ax0 + cb->na; k++) {
+static int car_idle(const work *w, int j, const double *dz, const double *vz) {
+  const car_blk *cb = &w->cars[j];
+  if (w->gone[j]) return 1; /* (2), set by step 1 of accel */
+  for (int k = cb->ax0; k < cb->ax0 + cb->na; k++)
     if (w->on[k]) return 0;
-    if (w->x[k] <= w->st->x_hi) gone = 0;
-  }
-  if (gone) return 1;
   for (int k = cb->ax0; k < cb->ax0 + cb->na; k++)
     if (w->r0[k] != 0 || w->r1[k] != 0 || w->r2[k] != 0) return 0;
   for (int a = cb->z0; a < cb->z0 + cb->ni; a++)
@@ -758,8 +758,10 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
   for (int k = 0; k < na; k++) w->x[k] = bl_axle_x(s, k, v, t);
   for (int j = 0; j < w->ncar; j++) { /* the profile is not needed under a car that has left (car_idle) */
     const car_blk *cb_ = &w->cars[j];
+    if (w->gone[j]) continue; /* its r were set to zero when it went */
     int gone = w->no_forces;
     for (int k = cb_->ax0; k < cb_->ax0 + cb_->na && gone; k++) gone = w->x[k] > st->x_hi;
+    w->gone[j] = (unsigned char)gone;
     for (int k = cb_->ax0; k < cb_->ax0 + cb_->na; k++)
       if (gone)
         w->r0[k] = w->r1[k] = w->r2[k] = 0;
@@ -834,7 +836,7 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
   for (int j = 0; j < w->ncar; j++) {
     car_blk *cb_ = &w->cars[j];
     int ni = cb_->ni, nac = cb_->na, a0 = cb_->ax0;
-    if ((w->idle[j] = car_idle(w, cb_, dz, vz))) {
+    if ((w->idle[j] = car_idle(w, j, dz, vz))) {
       for (int k = 0; k < nac; k++) w->kap[a0 + k] = 0;
       continue;
     }
@@ -994,7 +996,8 @@ static int cars_init(work *w) {
   w->ncar = w->na == 0 ? 0 : tr->ncars;
   w->cars = calloc((size_t)w->ncar + 1, sizeof(car_blk));
   w->idle = calloc((size_t)w->ncar + 1, 1);
-  if (!w->cars || !w->idle) return -1;
+  w->gone = calloc((size_t)w->ncar + 1, 1);
+  if (!w->cars || !w->idle || !w->gone) return -1;
   int z0 = 0, ax = 0;
   for (int j = 0; j < w->ncar; j++) {
     const bl_car *car = &tr->cars[j];
@@ -1043,7 +1046,7 @@ static int cars_init(work *w) {
 }
 
 static void work_free(work *w) {
-  free(w->cars), free(w->idle), free(w->axle_car), free(w->mass), free(w->dyn);
+  free(w->cars), free(w->idle), free(w->gone), free(w->axle_car), free(w->mass), free(w->dyn);
   free(w->x), free(w->r0), free(w->r1), free(w->r2), free(w->on), free(w->gz), free(w->hz), free(w->bz);
   free(w->G), free(w->G1), free(w->G2), free(w->H), free(w->Y), free(w->slot);
   free(w->ut), free(w->udt), free(w->uddc), free(w->sc), free(w->sk), free(w->ez), free(w->kap);

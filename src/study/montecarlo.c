@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "ballast/montecarlo.h"
+#include "ballast/response.h"
 #include "ballast/solver.h"
 
 long bl_mc_item_count(const bl_mc_job *j) {
@@ -141,6 +142,9 @@ typedef struct cache_entry {
   int rc;             /* preparation failed: the code, message in err */
   bl_error err;
   long left;          /* release mode: items of this pair not yet finished */
+  double cutoff;      /* the pair's acceleration cutoff [Hz] (bl_response_cutoff), 0 until known:
+                       * found once per pair, not in every item (its default needs the bridge's
+                       * complex modes, ~45 M instructions, as much as a short crossing) */
 } cache_entry;
 
 struct bl_mc_cache {
@@ -174,7 +178,7 @@ int bl_mc_cache_put(bl_mc_cache *c, int set, int seed, const bl_solver *s) {
   if (set < 0 || set >= c->job->nsets || seed < 0 || seed >= c->job->nseeds) return BL_EINVAL;
   cache_entry *e = &c->e[(long)set * c->job->nseeds + seed];
   omp_set_lock(&e->lock);
-  e->borrowed = s;
+  e->borrowed = s, e->cutoff = 0;
   omp_unset_lock(&e->lock);
   return 0;
 }
@@ -219,7 +223,7 @@ static int base_get(bl_mc_cache *c, int set, const bl_solver **s, bl_error *err)
  * the set's base solver (bl_solver_reseed: only the profile of the seed is
  * built; the rows are those of a solver prepared from scratch); one lock per
  * pair, so different seeds are made in parallel. */
-static int cache_get(bl_mc_cache *c, int set, int seed, const bl_solver **s, bl_error *err) {
+static int cache_get(bl_mc_cache *c, int set, int seed, const bl_solver **s, double *cutoff, bl_error *err) {
   cache_entry *e = &c->e[(long)set * c->job->nseeds + seed];
   omp_set_lock(&e->lock);
   if (!e->borrowed && !e->solver && !e->rc) {
@@ -231,6 +235,8 @@ static int cache_get(bl_mc_cache *c, int set, int seed, const bl_solver **s, bl_
   int rc = e->rc;
   if (rc && err) *err = e->err;
   *s = e->borrowed ? e->borrowed : e->solver;
+  if (!rc && !(e->cutoff > 0)) e->cutoff = bl_response_cutoff(bl_solver_model(*s), c->job->opts.cutoff_Hz);
+  *cutoff = e->cutoff;
   omp_unset_lock(&e->lock);
   return rc;
 }
@@ -253,9 +259,11 @@ static int run_one(const bl_mc_job *j, bl_mc_cache *c, long item, bl_spectrum_ro
   bl_mc_item it;
   bl_mc_item_decode(j, item, &it);
   const bl_solver *s = NULL;
-  int rc = cache_get(c, it.set, it.seed, &s, err);
+  double cutoff = 0;
+  int rc = cache_get(c, it.set, it.seed, &s, &cutoff, err);
   if (rc) return rc;
   bl_spectrum_opts o = j->opts;
+  o.cutoff_Hz = cutoff; /* what bl_spectrum_run would find from the same model */
   o.threads = 1;
   o.progress = NULL;
   o.progress_ctx = NULL;
@@ -344,7 +352,8 @@ static int run_items(const bl_mc_job *j, bl_mc_cache *c, const long *items, long
     int rc = run_one(j, c, item, &row, &info, &e);
     if (ahead && ahead[k] >= 0) { /* (its own error, if any, is reported by its items) */
       const bl_solver *sn;
-      cache_get(c, (int)(ahead[k] / j->nseeds), (int)(ahead[k] % j->nseeds), &sn, NULL);
+      double cn;
+      cache_get(c, (int)(ahead[k] / j->nseeds), (int)(ahead[k] % j->nseeds), &sn, &cn, NULL);
     }
     if (release) cache_done(c, it.set, it.seed);
     if (rc == BL_ECANCEL && cancel && *cancel) continue;

@@ -379,7 +379,9 @@ static void test_no_forces(void **st) {
 
 /* Approach 2: a car none of whose axles on the track is coupled to the bridge
  * (beyond the border table, 18/beta from the bridge) is solved without the
- * bridge block; the run is bit for bit the one with the full elimination.
+ * bridge block, and the products with the bridge parts that contact() and
+ * border() report as exact zeros are skipped; the run is bit for bit the one
+ * with the full elimination (no short cut, every product formed).
  * Four 2-DOF cars 30 m apart: most of the time one of them is out there. */
 static void test_decoupled_cars(void **st) {
   (void)st;
@@ -407,6 +409,58 @@ static void test_decoupled_cars(void **st) {
   assert_true(ndec[0] > h[0].nt / 2 && ndec[1] == 0); /* the short cut was taken, and not with full_elimination */
   bl_history_free(&h[0]), bl_history_free(&h[1]);
   bl_solver_free(s);
+  bl_model_free(&m);
+}
+
+/* The contract of bl_structure.contact and .border (engine.h) that the
+ * engine's zero skipping relies on: a return of 1 means the bridge parts are
+ * exact zeros.  Approach 2 over the whole track (1 cm steps): 1 is returned
+ * exactly beyond the border table (18/beta = 15.1 m from the bridge for the
+ * default track), and both functions agree on where that is; the Approach 1
+ * and bridge-only contacts never return 1. */
+static void test_zero_flags(void **st) {
+  (void)st;
+  bl_model m;
+  bl_error e;
+  four_cars(&m, 30);
+  for (int a = 1; a <= 3; a++) {
+    bl_solver *s;
+    bl_approach ap = a == 1 ? BL_APPROACH_1 : a == 2 ? BL_APPROACH_2 : BL_APPROACH_BRIDGE;
+    assert_int_equal(bl_solver_new_approach(&m, ap, &s, &e), 0);
+    const bl_structure *str = bl_modal_structure(s);
+    int nb = str->nb, nq = str->nq;
+    double *g = calloc((size_t)3 * nq, sizeof(double)), bc[3 * 64];
+    assert_non_null(g);
+    assert_true(nb <= 64);
+    double pad = 18.0 / bl_rail_beta(&m), near_lo = -pad + 0.2, near_hi = m.bridge.L + pad - 0.2;
+    long n1 = 0, n0 = 0;
+    for (double x = str->x_lo; x <= str->x_hi; x += 0.01) {
+      int zc = str->contact(str, 0, x, g, g + nq, g + 2 * nq);
+      if (ap != BL_APPROACH_2) {
+        assert_int_equal(zc, 0);
+        continue;
+      }
+      int zb = str->border(str, x, bc, bc + nb, bc + 2 * nb);
+      assert_int_equal(zc, zb);
+      if (zc) {
+        n1++;
+        for (int i = 0; i < nb; i++) {
+          assert_true(g[i] == 0 && g[nq + i] == 0 && g[2 * nq + i] == 0);
+          assert_true(bc[i] == 0 && bc[nb + i] == 0 && bc[2 * nb + i] == 0);
+        }
+        assert_true(x < near_lo || x > near_hi); /* only far from the bridge */
+      } else {
+        n0++;
+        assert_true(x > -pad - 0.2 && x < m.bridge.L + pad + 0.2);
+      }
+    }
+    if (ap == BL_APPROACH_2) {
+      print_message("Approach 2: %ld of %ld positions reported as uncoupled\n", n1, n1 + n0);
+      assert_true(n1 > 0 && n0 > 0);
+    }
+    free(g);
+    bl_solver_free(s);
+  }
   bl_model_free(&m);
 }
 
@@ -469,7 +523,7 @@ int main(void) {
       cmocka_unit_test(test_fryba),       cmocka_unit_test(test_quasistatic),   cmocka_unit_test(test_a1_a2),
       cmocka_unit_test(test_newmark_rk4_dt), cmocka_unit_test(test_nr_convergence), cmocka_unit_test(test_energy),
       cmocka_unit_test(test_convective),    cmocka_unit_test(test_stability_limit),
-      cmocka_unit_test(test_no_forces), cmocka_unit_test(test_decoupled_cars),     cmocka_unit_test(test_modal_peaks),
+      cmocka_unit_test(test_no_forces), cmocka_unit_test(test_decoupled_cars), cmocka_unit_test(test_zero_flags),     cmocka_unit_test(test_modal_peaks),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

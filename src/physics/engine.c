@@ -235,7 +235,7 @@ static inline __attribute__((always_inline)) void sparse_rhs(work *w, const doub
   for (int k = 0; k < w->na && k < nd; k++) {
     if (!w->on[k]) continue;
     double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb, *bc = bm + nb, *bk = bc + nb;
-    if ((w->bz[w->slot[k]] = (unsigned char)st->border(st, w->x[k], bm, bc, bk))) continue;
+    if ((w->bz[w->slot[k]] = (unsigned char)(st->border(st, w->x[k], bm, bc, bk) && !w->full_elim))) continue;
     double yv = vq[nb + k], yd = dq[nb + k], s = 0;
     for (int i = 0; i < nb; i++) {
       w->rhs[i] -= bc[i] * yv + bk[i] * yd;
@@ -775,7 +775,7 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
     if (w->on[k]) {
       w->slot[k] = nr;
       double *g = w->G + (size_t)nr * nq, *g1 = w->G1 + (size_t)nr * nq, *g2 = w->G2 + (size_t)nr * nq;
-      w->gz[nr] = (unsigned char)st->contact(st, k, x, g, g1, g2);
+      w->gz[nr] = (unsigned char)(st->contact(st, k, x, g, g1, g2) && !w->full_elim);
       if (c->kern) {
         double th = c->kern->k1 * (x - c->kern->x0);
         w->kth[nr] = th < 0 ? 0 : (th > M_PI ? M_PI : th);

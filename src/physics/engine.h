@@ -93,7 +93,8 @@ typedef struct bl_engine_extra {
   int no_train;
   int no_convective;   /* drop v g_k', v^2 g_k'' in the contact kinematics */
   int direct_woodbury; /* Approach 1: ignore st->kernel (the test of the tables) */
-  int full_elimination; /* Approach 2: no short cut for cars without bridge coupling (its test) */
+  int full_elimination; /* Approach 2: no short cut for cars without bridge coupling, and no
+                         * skipping of the exact zeros that contact()/border() report (their test) */
   long *n_decoupled;    /* if set: counts the car blocks solved by that short cut */
 } bl_engine_extra;
 int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const bl_run_opts *opt,

@@ -55,6 +55,7 @@ typedef struct coefset {  /* everything that depends on (cg, cb) */
   int *piv;
   double *YC, *YK;       /* per car ni x na: A^-1 C_ia, A^-1 K_ia */
   double *PC, *PK;       /* per car na x na: C_aa - E Y^C, K_aa - E Y^K */
+  double *PA, *PB;       /* per car na x na: PC cg + PK cb and PC (vc cb), the partner weights of h */
   double *E;             /* per car na x ni: cg C_ai + cb K_ai */
   double *ET;            /* its transpose (ni x na) */
   bl_arrow Ahat;         /* M + cg C + cb K (constant part) */
@@ -79,6 +80,7 @@ typedef struct work {
   unsigned char *on;
   double *G, *G1, *G2, *H, *Y;   /* na x nq */
   int *slot;                 /* axle -> row in G (or -1) */
+  int *sax, nsl;             /* row in G -> axle (ascending), and their count in this call */
   /* per slot, sparse contacts only: the bridge part of g, g', g'' (gz), of
    * h (hz) and the border columns (bz) are exact zeros (an axle far out on
    * an approach); the loops over the bridge modes are then skipped, which
@@ -149,7 +151,9 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
   c->E = calloc(tna + 1, sizeof(double));
   c->PC = calloc(tnn + 1, sizeof(double));
   c->PK = calloc(tnn + 1, sizeof(double));
-  if (!c->Alu || !c->Ainv || !c->AinvT || !c->ET || !c->piv || !c->YC || !c->YK || !c->E || !c->PC || !c->PK) return -1;
+  c->PA = calloc(tnn + 1, sizeof(double));
+  c->PB = calloc(tnn + 1, sizeof(double));
+  if (!c->Alu || !c->Ainv || !c->AinvT || !c->ET || !c->piv || !c->YC || !c->YK || !c->E || !c->PC || !c->PK || !c->PA || !c->PB) return -1;
   if (bl_arrow_alloc(&c->Ahat, st->nb, st->nd) || bl_arrow_lu_alloc(&c->lu, st->nb, st->nd)) return -1;
   size_t oa = 0, on = 0, onn = 0;
   for (int j = 0; j < w->ncar; j++) {
@@ -185,6 +189,8 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
         for (int a = 0; a < ni; a++) wc += E[k * ni + a] * YC[(size_t)l * ni + a], wk += E[k * ni + a] * YK[(size_t)l * ni + a];
         c->PC[onn + k * na + l] = cb_->Caa[k * na + l] - wc;
         c->PK[onn + k * na + l] = cb_->Kaa[k * na + l] - wk;
+        c->PA[onn + k * na + l] = c->PC[onn + k * na + l] * cg + c->PK[onn + k * na + l] * cb;
+        c->PB[onn + k * na + l] = c->PC[onn + k * na + l] * (w->vc * cb);
       }
     oa += (size_t)ni * ni, on += (size_t)ni * na, onn += (size_t)na * na;
   }
@@ -206,7 +212,7 @@ static int coefset_init(work *w, coefset *c, double cg, double cb) {
 }
 
 static void coefset_free(coefset *c) {
-  free(c->kd), free(c->Alu), free(c->Ainv), free(c->AinvT), free(c->ET), free(c->piv), free(c->YC), free(c->YK), free(c->E), free(c->PC), free(c->PK);
+  free(c->kd), free(c->Alu), free(c->Ainv), free(c->AinvT), free(c->ET), free(c->piv), free(c->YC), free(c->YK), free(c->E), free(c->PC), free(c->PK), free(c->PA), free(c->PB);
   bl_arrow_free(&c->Ahat);
   bl_arrow_lu_free(&c->lu);
 }
@@ -232,8 +238,9 @@ static inline __attribute__((always_inline)) void sparse_rhs(work *w, const doub
     w->rhs[i] = -s;
   }
   for (int j = 0; j < nd; j++) w->rhs[nb + j] = -(st->C.D[j] * vq[nb + j] + st->K.D[j] * dq[nb + j]);
-  for (int k = 0; k < w->na && k < nd; k++) {
-    if (!w->on[k]) continue;
+  for (int sl = 0; sl < w->nsl; sl++) { /* the axles on the track, ascending */
+    int k = w->sax[sl];
+    if (k >= nd) break;
     double *bm = w->bcol + (size_t)w->slot[k] * 3 * nb, *bc = bm + nb, *bk = bc + nb;
     if ((w->bz[w->slot[k]] = (unsigned char)(st->border(st, w->x[k], bm, bc, bk) && !w->full_elim))) continue;
     double yv = vq[nb + k], yd = dq[nb + k], s = 0;
@@ -389,9 +396,9 @@ static inline __attribute__((always_inline)) int sparse_solve_nb(work *w, const 
   for (int i = 0; i < nb * nb; i++) A[i] = QA[i];
   for (int i = 0; i < nb; i++) x[i] = w->rhs[i];
   /* bridge-bridge part of G H^T */
-  for (int k = 0; k < w->na; k++) {
-    if (!w->on[k] || w->gz[w->slot[k]]) continue;
-    const double *g = w->G + (size_t)w->slot[k] * nq, *h = w->H + (size_t)w->slot[k] * nq;
+  for (int sl = 0; sl < w->nsl; sl++) {
+    if (w->gz[sl]) continue;
+    const double *g = w->G + (size_t)sl * nq, *h = w->H + (size_t)sl * nq;
     for (int i = 0; i < nb; i++) {
       double gi = g[i];
       if (gi == 0) continue;
@@ -773,7 +780,7 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
     w->on[k] = (x >= st->x_lo && x <= st->x_hi);
     w->slot[k] = -1;
     if (w->on[k]) {
-      w->slot[k] = nr;
+      w->slot[k] = nr, w->sax[nr] = k;
       double *g = w->G + (size_t)nr * nq, *g1 = w->G1 + (size_t)nr * nq, *g2 = w->G2 + (size_t)nr * nq;
       w->gz[nr] = (unsigned char)(st->contact(st, k, x, g, g1, g2) && !w->full_elim);
       if (c->kern) {
@@ -784,6 +791,7 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
       nr++;
     }
   }
+  w->nsl = nr;
   /* 2. structure operator for this time; rhs = sum_on g_k P_st,k - C vq - K dq */
   if (st->border) {
     sparse_rhs(w, vq, dq, nbc);
@@ -791,14 +799,14 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
     bl_arrow_matvec2(&st->C, vq, &st->K, dq, w->rhs);
     for (int i = 0; i < nq; i++) w->rhs[i] = -w->rhs[i];
   }
-  for (int k = 0; k < na && !c->kern; k++) /* (woodbury_kernel adds g_k (P_st,k - kappa_k) itself) */
-    if (w->on[k]) {
-      const double *g = w->G + (size_t)w->slot[k] * nq;
-      int n = sp ? nbc : nq;
-      if (!sp || !w->gz[w->slot[k]])
-        for (int i = 0; i < n; i++) w->rhs[i] += g[i] * w->Pst[k];
-      if (sp) w->rhs[nbc + k] += g[nbc + k] * w->Pst[k];
-    }
+  for (int sl = 0; sl < nr && !c->kern; sl++) { /* (woodbury_kernel adds g_k (P_st,k - kappa_k) itself) */
+    int k = w->sax[sl];
+    const double *g = w->G + (size_t)sl * nq;
+    int n = sp ? nbc : nq;
+    if (!sp || !w->gz[sl])
+      for (int i = 0; i < n; i++) w->rhs[i] += g[i] * w->Pst[k];
+    if (sp) w->rhs[nbc + k] += g[nbc + k] * w->Pst[k];
+  }
   /* 3. axle predictor kinematics */
   for (int k = 0; k < na; k++) {
     if (w->on[k]) {
@@ -848,9 +856,8 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
       car_pre(w, c, cb_, j, dz, vz, ni, nac);
   }
   /* 5. low-rank terms: rhs -= sum g_k kappa_k ; h_k */
-  for (int k = 0; k < na; k++) {
-    if (!w->on[k]) continue;
-    int sl = w->slot[k];
+  for (int sl = 0; sl < nr; sl++) {
+    int k = w->sax[sl];
     const double *g = w->G + (size_t)sl * nq, *g1 = w->G1 + (size_t)sl * nq, *g2 = w->G2 + (size_t)sl * nq;
     int nlen = sp ? nbc : nq, nb = nbc, gz = sp && w->gz[sl];
     if (!c->kern && !gz)
@@ -900,22 +907,20 @@ static inline __attribute__((always_inline)) int accel_t(work *w, coefset *c, do
     /* partners l of the same car: h += pc (cg g_l + vc cb g_l') + pk cb g_l,
      * all partners in one pass over i (same order of additions per entry) */
     const double *gl[8], *gl1[8];
-    double pcl[8], pkl[8];
+    double al[8], be[8]; /* pc cg + pk cb, pc vc cb (coefset PA, PB) */
     int np = 0;
     for (int l = 0; l < nac; l++) {
       int L = a0 + l;
       if (!w->on[L]) continue;
-      double pc = c->PC[onn + (size_t)kl * nac + l], pk = c->PK[onn + (size_t)kl * nac + l];
-      if (pc == 0 && pk == 0) continue;
+      size_t o = onn + (size_t)kl * nac + l;
+      if (c->PC[o] == 0 && c->PK[o] == 0) continue;
       const double *gL = w->G + (size_t)w->slot[L] * nq;
-      if (sp) h[nb + L] += (pc * c->cg + pk * c->cb) * gL[nb + L];
+      if (sp) h[nb + L] += c->PA[o] * gL[nb + L];
       if (sp && w->gz[w->slot[L]]) continue; /* adds exact zeros to the bridge part */
       gl[np] = gL, gl1[np] = w->G1 + (size_t)w->slot[L] * nq;
-      pcl[np] = pc, pkl[np] = pk, np++;
+      al[np] = c->PA[o], be[np] = c->PB[o], np++;
     }
     if (sp) w->hz[sl] = (unsigned char)(gz && np == 0);
-    double vcb = vc * c->cb, al[8], be[8];
-    for (int q = 0; q < np; q++) al[q] = pcl[q] * c->cg + pkl[q] * c->cb, be[q] = pcl[q] * vcb;
     for (int q = 0; q < np; q++) { /* partner by partner: the loop over i is unit-stride */
       const double *a = gl[q], *b = gl1[q];
       double aq = al[q], bq = be[q];
@@ -1047,7 +1052,7 @@ static int cars_init(work *w) {
 
 static void work_free(work *w) {
   free(w->cars), free(w->idle), free(w->gone), free(w->axle_car), free(w->mass), free(w->dyn);
-  free(w->x), free(w->r0), free(w->r1), free(w->r2), free(w->on), free(w->gz), free(w->hz), free(w->bz);
+  free(w->x), free(w->r0), free(w->r1), free(w->r2), free(w->on), free(w->sax), free(w->gz), free(w->hz), free(w->bz);
   free(w->G), free(w->G1), free(w->G2), free(w->H), free(w->Y), free(w->slot);
   free(w->ut), free(w->udt), free(w->uddc), free(w->sc), free(w->sk), free(w->ez), free(w->kap);
   free(w->rhs), free(w->tmpq), free(w->cap), free(w->capb), free(w->cappiv);
@@ -1119,7 +1124,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   w.dyn = calloc(nan_, sizeof(int));
   w.x = calloc(nan_, sizeof(double)), w.r0 = calloc(nan_, sizeof(double));
   w.r1 = calloc(nan_, sizeof(double)), w.r2 = calloc(nan_, sizeof(double));
-  w.on = calloc(nan_, 1), w.slot = calloc(nan_, sizeof(int));
+  w.on = calloc(nan_, 1), w.slot = calloc(nan_, sizeof(int)), w.sax = calloc(nan_, sizeof(int));
   w.gz = calloc(nan_, 1), w.hz = calloc(nan_, 1), w.bz = calloc(nan_, 1);
   w.G = calloc(gq, sizeof(double)), w.G1 = calloc(gq, sizeof(double)), w.G2 = calloc(gq, sizeof(double));
   w.H = calloc(gq, sizeof(double)), w.Y = calloc(gq, sizeof(double));
@@ -1143,7 +1148,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   w.wpt = calloc((size_t)w.npts + 1, sizeof(double)), w.apt = calloc((size_t)w.npts + 1, sizeof(double));
   w.phi = calloc((size_t)w.npts * st->nb + 1, sizeof(double));
   double *d = NULL, *vel = NULL, *a = NULL, *dt_ = NULL, *vt = NULL, *k1 = NULL, *k2 = NULL, *k3 = NULL, *k4 = NULL;
-  if (!w.axle_car || !w.mass || !w.x || !w.gz || !w.hz || !w.bz || !w.G || !w.H || !w.Y || !w.cap || !w.phi || !w.P || !w.bcol || !w.T ||
+  if (!w.axle_car || !w.mass || !w.x || !w.gz || !w.hz || !w.bz || !w.sax || !w.G || !w.H || !w.Y || !w.cap || !w.phi || !w.P || !w.bcol || !w.T ||
       !w.Tt || !w.capx ||
       !w.dense || !w.dense_b || !w.dense_piv || !w.zs || !w.ub || !w.bm) {
     rc = bl_error_set(err, BL_ENOMEM, "out of memory (integrator workspace)");

@@ -49,10 +49,11 @@ static inline __attribute__((always_inline)) int border_n(const bl_structure *st
   int m = 0;
   { /* two modes at a time (simd2.h): the same operations per entry */
     v2d W0 = bc2(w0), W1 = bc2(w1), W2 = bc2(w2), W3 = bc2(w3);
+    double *out[3] = {Mc, Cc, Kc};
     for (; m + 1 < nb; m += 2)
       for (int q = 0; q < 3; q++) {
         int o = q * nb + m;
-        st2((q == 0 ? Mc : q == 1 ? Cc : Kc) + m, W0 * ld2(a + o) + W1 * ld2(b + o) + W2 * ld2(c + o) + W3 * ld2(d + o));
+        st2(out[q] + m, W0 * ld2(a + o) + W1 * ld2(b + o) + W2 * ld2(c + o) + W3 * ld2(d + o));
       }
   }
   for (; m < nb; m++) {

@@ -252,6 +252,21 @@ static inline __attribute__((always_inline)) void sparse_rhs(work *w, const doub
   }
 }
 
+/* y -= a x over n entries (n a compile-time constant where it matters),
+ * two at a time (simd2.h): the same operations per entry */
+static inline __attribute__((always_inline)) void sub_ax(double *y, double a, const double *x, const int n) {
+  int i = 0;
+  for (; i + 1 < n; i += 2) st2(y + i, ld2(y + i) - bc2(a) * ld2(x + i));
+  for (; i < n; i++) y[i] -= a * x[i];
+}
+
+/* y += a x, likewise */
+static inline __attribute__((always_inline)) void add_ax(double *y, double a, const double *x, const int n) {
+  int i = 0;
+  for (; i + 1 < n; i += 2) st2(y + i, ld2(y + i) + bc2(a) * ld2(x + i));
+  for (; i < n; i++) y[i] += a * x[i];
+}
+
 /* bl_lu_solve of the ncol columns of X (n rows of ncol, row-major) at once:
  * the same operations in the same order for every column, the inner loops
  * over the columns. */
@@ -267,39 +282,14 @@ static inline __attribute__((always_inline)) void lu_solve_rows(int n, const dou
   }
   /* two columns at a time (simd2.h), the same operations per column */
   for (int i = 1; i < n; i++)
-    for (int j = 0; j < i; j++) {
-      double l = A[i * n + j];
-      int c = 0;
-      for (; c + 1 < ncol; c += 2) st2(X + i * ncol + c, ld2(X + i * ncol + c) - bc2(l) * ld2(X + j * ncol + c));
-      for (; c < ncol; c++) X[i * ncol + c] -= l * X[j * ncol + c];
-    }
+    for (int j = 0; j < i; j++) sub_ax(X + i * ncol, A[i * n + j], X + j * ncol, ncol);
   for (int i = n - 1; i >= 0; i--) {
-    for (int j = i + 1; j < n; j++) {
-      double u = A[i * n + j];
-      int c = 0;
-      for (; c + 1 < ncol; c += 2) st2(X + i * ncol + c, ld2(X + i * ncol + c) - bc2(u) * ld2(X + j * ncol + c));
-      for (; c < ncol; c++) X[i * ncol + c] -= u * X[j * ncol + c];
-    }
+    for (int j = i + 1; j < n; j++) sub_ax(X + i * ncol, A[i * n + j], X + j * ncol, ncol);
     double d = A[i * n + i];
     int c = 0;
     for (; c + 1 < ncol; c += 2) st2(X + i * ncol + c, ld2(X + i * ncol + c) / bc2(d));
     for (; c < ncol; c++) X[i * ncol + c] /= d;
   }
-}
-
-/* y -= a x over n entries (n a compile-time constant where it matters),
- * two at a time (simd2.h): the same operations per entry */
-static inline __attribute__((always_inline)) void sub_ax(double *y, double a, const double *x, const int n) {
-  int i = 0;
-  for (; i + 1 < n; i += 2) st2(y + i, ld2(y + i) - bc2(a) * ld2(x + i));
-  for (; i < n; i++) y[i] -= a * x[i];
-}
-
-/* y += a x, likewise */
-static inline __attribute__((always_inline)) void add_ax(double *y, double a, const double *x, const int n) {
-  int i = 0;
-  for (; i + 1 < n; i += 2) st2(y + i, ld2(y + i) + bc2(a) * ld2(x + i));
-  for (; i < n; i++) y[i] += a * x[i];
 }
 
 /* One car's block of the active set (sparse_solve_nb): its m SDOFs
@@ -430,8 +420,7 @@ static inline __attribute__((always_inline)) int sparse_solve_nb(work *w, const 
     bl_lu_solve_inl(nb, A, w->dense_piv, x);
   }
   for (int i = 0; i < nb; i++) qdd[i] = x[i];
-  for (int j = 0; j < nd; j++)
-    if (j >= w->na || !w->on[j]) qdd[nb + j] = w->rhs[nb + j] / c->Ahat.D[j];
+  for (int j = 0; j < nd; j++) qdd[nb + j] = w->rhs[nb + j] / c->Ahat.D[j];
   /* back-substitution per car: y = B^-1 rhs_p - B^-1 L_b q_b'' (the second
    * term is exactly zero for a car solved without the bridge block) */
   zo = 0;

@@ -10,13 +10,13 @@ echo "== Release build"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j"$jobs"
 echo "== Release tests"
-(cd "$root/build" && ctest --output-on-failure -j1)
+(cd "$root/build" && ctest --output-on-failure -j"$jobs")
 echo "== AddressSanitizer/UBSan build"
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBALLAST_SANITIZE=ON
 cmake --build "$root/build-asan" -j"$jobs"
 echo "== AddressSanitizer/UBSan tests (all but the label release_only, README.md)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-(cd "$root/build-asan" && ctest --output-on-failure -j1 -LE release_only)
+(cd "$root/build-asan" && ctest --output-on-failure -j"$jobs" -LE release_only)
 echo "== MPI build (-DBALLAST_MPI=ON)"
 cmake -S "$root" -B "$root/build-mpi" -DCMAKE_BUILD_TYPE=Release -DBALLAST_MPI=ON
 cmake --build "$root/build-mpi" -j"$jobs"

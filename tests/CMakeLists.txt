@@ -46,6 +46,16 @@ foreach(t ${BALLAST_SLOW_TESTS})
     set_tests_properties(${t} PROPERTIES LABELS "${labels}")
   endif()
 endforeach()
+# scripts/test.sh runs ctest with one job per core.  The tests that assert a
+# wall-clock time (a tmux screen within seconds, an exit within 5 s of a
+# signal, run.sh's first message within 5 s) run alone (RUN_SERIAL), so that
+# a neighbouring test cannot make them miss their time.
+set(BALLAST_SERIAL_TESTS tui_test run_script_test hostile_lua_test)
+foreach(t ${BALLAST_SERIAL_TESTS})
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES RUN_SERIAL TRUE)
+  endif()
+endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake)
 # The full-disk test mounts a small tmpfs: as root only, a ctest skip otherwise.
 if(TEST full_disk_test)

@@ -10,6 +10,7 @@
 #include "cli_args.h"
 #include "cli_model.h"
 #include "cli_outputs.h"
+#include "cli_run.h"
 #include "cli_term.h"
 #include "cli_values.h"
 

@@ -226,8 +226,10 @@ int bl_cmd_check(int argc, char **argv) {
     fprintf(stderr, "warning: --fractile %g with %d seeds: the %g %% fractile needs at least %d seeds to mean more "
                     "than the largest values (it interpolates between the two largest here)\n",
             o.fractile_pct, o.nseeds, o.fractile_pct, bl_mc_fractile_seeds_needed(o.fractile_pct));
-  if ((rc = cli_int(&a, "points", BL_POINTS_MIN, BL_POINTS_MAX, &o.npoints))) return rc;
-  if ((rc = cli_int(&a, "threads", 1, 1024, &o.threads))) return rc;
+  cli_run ro; /* the check's table has --points and --threads of these */
+  if ((rc = cli_run_options(&a, 1, &ro))) return rc;
+  if (ro.points) o.npoints = ro.points;
+  if (ro.threads) o.threads = ro.threads;
   if ((rc = cli_check_en_opts(&a, &o.en))) return rc; /* issue 21 options (cmd_check_en.c) */
   const char *json = cli_str(&a, "json"), *out = cli_str(&a, "out");
   int explain = cli_flag(&a, "explain");

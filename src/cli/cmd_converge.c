@@ -74,20 +74,19 @@ int bl_cmd_converge(int argc, char **argv) {
   cli_args a;
   int rc = cli_parse(&converge_cmd, argc, argv, &a);
   if (rc >= 0) return rc;
-  double cutoff = 0;
-  bl_cutoff_rule rule = BL_CUTOFF_EN;
-  int npoints = 0;
-  if ((rc = cli_positive(&a, "accel-cutoff", "Hz", &cutoff))) return rc;
-  if ((rc = cli_int(&a, "points", BL_POINTS_MIN, BL_POINTS_MAX, &npoints))) return rc;
-  bl_approach app = 0;
-  const char *as = cli_str(&a, "approach");
-  if (as && (rc = cli_parse_approach(as, &app))) return rc;
+  cli_run ro;
+  if ((rc = cli_run_options(&a, 1, &ro))) return rc;
+  double cutoff = ro.cutoff;
+  bl_cutoff_rule rule = ro.rule;
+  int npoints = ro.points;
+  bl_approach app = ro.app[0];
+  const int app_given = ro.napp;
   cli_model cm;
   if ((rc = cli_model_load(&a, a.pos[0], &cm))) {
     cli_model_free(&cm);
     return rc;
   }
-  if (!as) app = cm.m.solver.approach;
+  if (!app_given) app = cm.m.solver.approach;
   double v = cm.m.study.speed;
   if ((rc = cli_speed(&a, "speed", &v))) goto out;
   if (v > 500) {

@@ -68,12 +68,12 @@ int bl_cmd_history(int argc, char **argv) {
   cli_args a;
   int rc = cli_parse(&history_cmd, argc, argv, &a);
   if (rc >= 0) return rc;
-  double cutoff = 0;
-  bl_cutoff_rule rule = BL_CUTOFF_EN;
-  if ((rc = cli_positive(&a, "accel-cutoff", "Hz", &cutoff)) || (rc = cli_cutoff_rule(&a, &rule))) return rc;
-  bl_approach app = 0;
-  const char *as = cli_str(&a, "approach");
-  if (as && (rc = cli_parse_approach(as, &app))) return rc;
+  cli_run ro;
+  if ((rc = cli_run_options(&a, 1, &ro))) return rc;
+  double cutoff = ro.cutoff;
+  bl_cutoff_rule rule = ro.rule;
+  bl_approach app = ro.app[0];
+  const int app_given = ro.napp;
   const char *q = cli_str(&a, "quantity");
   if (q && strcmp(q, "disp") != 0 && strcmp(q, "acc") != 0)
     return cli_usage("--quantity: '%s' is not a quantity (allowed: disp, acc)", q);
@@ -122,7 +122,7 @@ int bl_cmd_history(int argc, char **argv) {
   double requested = cutoff;
   if ((rc = cli_cutoff(&cm.m, cutoff, rule, &cutoff))) goto out;
 
-  if (bl_solver_new_approach(&cm.m, as ? app : cm.m.solver.approach, &s, &err) != 0) {
+  if (bl_solver_new_approach(&cm.m, app_given ? app : cm.m.solver.approach, &s, &err) != 0) {
     rc = cli_fail(&err);
     goto out;
   }

@@ -260,18 +260,14 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
   if ((rc = cli_parse_quantity(cli_str(&a, "quantity"), &cq))) return rc;
   bl_res_basis markers;
   if ((rc = cli_markers(&a, &markers))) return rc;
-  double cutoff = 0;
-  if ((rc = cli_positive(&a, "accel-cutoff", "Hz", &cutoff))) return rc;
-  bl_cutoff_rule rule;
-  if ((rc = cli_cutoff_rule(&a, &rule))) return rc;
-  int threads = 0, npoints = 0;
-  if ((rc = cli_int(&a, "threads", 1, 1024, &threads))) return rc;
-  if ((rc = cli_int(&a, "points", BL_POINTS_MIN, BL_POINTS_MAX, &npoints))) return rc;
-  cli_unit unit;
-  if ((rc = cli_units(&a, &unit))) return rc;
-  bl_approach app = 0;
-  const char *as = cli_str(&a, "approach");
-  if (as && (rc = cli_parse_approach(as, &app))) return rc;
+  cli_run ro;
+  if ((rc = cli_run_options(&a, 1, &ro))) return rc;
+  double cutoff = ro.cutoff;
+  bl_cutoff_rule rule = ro.rule;
+  int threads = ro.threads, npoints = ro.points;
+  cli_unit unit = ro.unit;
+  bl_approach app = ro.app[0];
+  const int app_given = ro.napp;
   const char *csv = cli_str(&a, "csv"), *per = cli_str(&a, "per-seed"), *png = cli_str(&a, "png");
   int dumb = cli_flag(&a, "dumb");
 
@@ -296,7 +292,7 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
                    cm.m.irregularity.kind == BL_IRR_NONE ? "none" : "file");
     goto out;
   }
-  if (as) cm.m.solver.approach = app;
+  if (app_given) cm.m.solver.approach = app;
   if ((rc = cli_speeds(&a, &cm.m, unit, &speeds, &nspeeds))) goto out;
   const char *outs[3] = {csv, per, png};
   if ((rc = cli_check_outputs(outs, 3))) goto out;

@@ -213,31 +213,16 @@ int bl_cmd_spectrum(int argc, char **argv) {
   if ((rc = cli_parse_quantity(cli_str(&a, "quantity"), &q))) return rc;
   bl_res_basis markers;
   if ((rc = cli_markers(&a, &markers))) return rc;
-  double cutoff = 0;
-  if ((rc = cli_positive(&a, "accel-cutoff", "Hz", &cutoff))) return rc;
-  bl_cutoff_rule crule;
-  if ((rc = cli_cutoff_rule(&a, &crule))) return rc;
-  int threads = 0, npoints = 0;
-  if ((rc = cli_int(&a, "threads", 1, 1024, &threads))) return rc;
-  if ((rc = cli_int(&a, "points", BL_POINTS_MIN, BL_POINTS_MAX, &npoints))) return rc;
-  cli_unit unit;
-  if ((rc = cli_units(&a, &unit))) return rc;
+  cli_run ro;
+  if ((rc = cli_run_options(&a, MAXAPP, &ro))) return rc;
+  double cutoff = ro.cutoff;
+  bl_cutoff_rule crule = ro.rule;
+  int threads = ro.threads, npoints = ro.points;
+  cli_unit unit = ro.unit;
   int kmh = unit.kmh;
   bl_approach app[MAXAPP];
-  int napp = 0;
-  const char *as = cli_str(&a, "approach");
-  if (as) {
-    char buf[128];
-    snprintf(buf, sizeof buf, "%s", as);
-    for (char *save = NULL, *p = buf, *tok; (tok = strtok_r(p, ",", &save)); p = NULL) {
-      if (napp == MAXAPP) return cli_usage("--approach: at most %d approaches", MAXAPP);
-      if ((rc = cli_parse_approach(tok, &app[napp]))) return rc;
-      for (int i = 0; i < napp; i++)
-        if (app[i] == app[napp]) return cli_usage("--approach: '%s' given twice", tok);
-      napp++;
-    }
-    if (napp == 0) return cli_usage("--approach: empty list (allowed: 1, 2, fe, bridge)");
-  }
+  int napp = ro.napp;
+  memcpy(app, ro.app, sizeof app);
   vary_spec vs;
   int vary = cli_str(&a, "vary") != NULL;
   if (vary && (rc = parse_vary(cli_str(&a, "vary"), &vs))) return rc;

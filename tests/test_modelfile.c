@@ -53,6 +53,13 @@ static const char *write_file(const char *name, const char *text) {
   return path;
 }
 
+/* The front ends' path without overrides: load, ready, the error located. */
+static int load_ready(const bl_plugins *p, const char *name, bl_model *m, bl_error *err) {
+  int rc = bl_model_load(name, m, err);
+  if (!rc && (rc = bl_model_ready(p, m, NULL, 0, err))) bl_model_locate_error(m, err);
+  return rc;
+}
+
 /* Loads text as a model file (no plugins) and expects BL_EINVAL with every
  * needle in the message. */
 static void expect_error(const char *text, int code, ...) {
@@ -60,7 +67,7 @@ static void expect_error(const char *text, int code, ...) {
   bl_model m;
   bl_error err;
   bl_error_clear(&err);
-  int rc = bl_model_load(NULL, path, &m, &err);
+  int rc = bl_model_load(path, &m, &err);
   if (rc != code) fprintf(stderr, "rc %d, message: %s\n", rc, err.msg);
   assert_int_equal(rc, code);
   assert_int_equal(err.code, code);
@@ -172,19 +179,19 @@ static void test_unknown_preset(void **state) {
   (void)state;
   bl_model m;
   bl_error err;
-  assert_int_equal(bl_model_load(NULL, "paper-foo", &m, &err), BL_EINVAL);
+  assert_int_equal(bl_model_load("paper-foo", &m, &err), BL_EINVAL);
   assert_non_null(strstr(err.msg, "unknown preset 'paper-foo'"));
   for (const char *const *p = bl_model_presets(); *p; p++) assert_non_null(strstr(err.msg, *p));
   bl_model_free(&m);
   /* unreadable file */
-  assert_int_equal(bl_model_load(NULL, "/nonexistent/dir/model.lua", &m, &err), BL_EINVAL);
+  assert_int_equal(bl_model_load("/nonexistent/dir/model.lua", &m, &err), BL_EINVAL);
   assert_non_null(strstr(err.msg, "/nonexistent/dir/model.lua"));
   assert_non_null(strstr(err.msg, "cannot read"));
   bl_model_free(&m);
-  assert_int_equal(bl_model_load(NULL, tmpdir, &m, &err), BL_EINVAL);
+  assert_int_equal(bl_model_load(tmpdir, &m, &err), BL_EINVAL);
   assert_non_null(strstr(err.msg, "directory"));
   bl_model_free(&m);
-  assert_int_equal(bl_model_load(NULL, "", &m, &err), BL_EINVAL);
+  assert_int_equal(bl_model_load("", &m, &err), BL_EINVAL);
   bl_model_free(&m);
 }
 
@@ -196,7 +203,7 @@ static void test_presets(void **state) {
   int n = 0;
   for (const char *const *name = bl_model_presets(); *name; name++, n++) {
     bl_model m;
-    int rc = bl_model_load(p, *name, &m, &err);
+    int rc = load_ready(p, *name, &m, &err);
     if (rc) fprintf(stderr, "%s: %s\n", *name, err.msg);
     assert_int_equal(rc, 0);
     assert_int_equal(bl_model_validate(&m, &err, NULL, 0), 0);
@@ -247,16 +254,35 @@ static void test_presets(void **state) {
   /* a resolution error names the file */
   const char *path = write_file("badtrain.lua", "return {\n  train = {\n    name = \"tgv\" } }\n");
   bl_model m;
-  assert_int_equal(bl_model_load(p, path, &m, &err), BL_EINVAL);
+  assert_int_equal(load_ready(p, path, &m, &err), BL_EINVAL);
   assert_non_null(strstr(err.msg, "badtrain.lua, line 3"));
   assert_non_null(strstr(err.msg, "tgv"));
   assert_non_null(strstr(err.msg, "ice3"));
   bl_model_free(&m);
   /* a cross-check of the whole model points at the first path it names */
   path = write_file("reversed.lua", "return {\n  study = {\n    v_max = 20,\n    v_min = 30,\n  },\n}\n");
-  assert_int_equal(bl_model_load(p, path, &m, &err), BL_EINVAL);
+  assert_int_equal(load_ready(p, path, &m, &err), BL_EINVAL);
   assert_non_null(strstr(err.msg, "study.v_min"));
   assert_non_null(strstr(err.msg, "reversed.lua, line 4"));
+  bl_model_free(&m);
+  /* loading only parses: the same file loads, an override repairs it, and
+   * ready then resolves and validates the overridden model */
+  assert_int_equal(bl_model_load(path, &m, &err), 0);
+  assert_int_equal(m.train.cars.ncars, 0); /* not resolved yet */
+  assert_int_equal(bl_model_apply_set(&m, "study.v_max=40", &err), 0);
+  char warn[2048] = "x";
+  assert_int_equal(bl_model_ready(p, &m, warn, sizeof warn, &err), 0);
+  assert_true(m.train.cars.ncars > 0); /* the default train, resolved */
+  assert_true(m.study.v_min == 30 && m.study.v_max == 40);
+  bl_model_free(&m);
+  /* without plugins ready validates only: the train stays unresolved */
+  path = write_file("unresolved.lua", "return {\n  study = {\n    v_max = 20,\n    v_min = 30,\n  },\n}\n");
+  assert_int_equal(bl_model_load(path, &m, &err), 0);
+  assert_int_equal(bl_model_ready(NULL, &m, NULL, 0, &err), BL_EINVAL);
+  assert_non_null(strstr(err.msg, "study.v_min"));
+  assert_null(strstr(err.msg, "line 4")); /* located only when asked */
+  bl_model_locate_error(&m, &err);
+  assert_non_null(strstr(err.msg, "unresolved.lua, line 4"));
   bl_model_free(&m);
   bl_plugins_free(p);
 }
@@ -284,7 +310,7 @@ static void test_round_trip(void **state) {
   bl_error err;
   assert_int_equal(bl_plugins_load(&p, &err), 0);
   bl_model m, back;
-  assert_int_equal(bl_model_load(p, "paper-full", &m, &err), 0);
+  assert_int_equal(load_ready(p, "paper-full", &m, &err), 0);
   /* awkward values: many digits, tiny, text with quotes and a backslash */
   assert_int_equal(bl_model_apply_set(&m, "ballast.kx=26.401234567891234e6", &err), 0);
   assert_int_equal(bl_model_apply_set(&m, "soil.nu = 0.1", &err), 0);
@@ -296,14 +322,14 @@ static void test_round_trip(void **state) {
   char path[256];
   snprintf(path, sizeof path, "%s/saved.lua", tmpdir);
   assert_int_equal(bl_model_save(&m, path, &err), 0);
-  assert_int_equal(bl_model_load(NULL, path, &back, &err), 0);
+  assert_int_equal(bl_model_load(path, &back, &err), 0);
   assert_same_params(&m, &back);
   bl_model_free(&back);
   /* defaults too */
   bl_model d;
   bl_model_defaults(&d);
   assert_int_equal(bl_model_save(&d, path, &err), 0);
-  assert_int_equal(bl_model_load(NULL, path, &back, &err), 0);
+  assert_int_equal(bl_model_load(path, &back, &err), 0);
   assert_same_params(&d, &back);
   bl_model_free(&back);
   /* an unwritable place */
@@ -346,7 +372,7 @@ static void test_flat_keys(void **state) {
                                             "  solver = { approach = 2.0 },\n}\n");
   bl_model m;
   bl_error err;
-  assert_int_equal(bl_model_load(NULL, path, &m, &err), 0);
+  assert_int_equal(bl_model_load(path, &m, &err), 0);
   assert_true(m.ballast.kx == 2e7 && m.bridge.L == 20);
   assert_int_equal(m.solver.approach, BL_APPROACH_2);
   bl_model_free(&m);
@@ -426,7 +452,7 @@ static void test_deck_errors(void **state) {
   bl_model m;
   bl_error err;
   const char *path = write_file("soilchain.lua", "return { bridge = { supports = \"soil\", spans = { {L = 10} } } }");
-  assert_int_equal(bl_model_load(NULL, path, &m, &err), 0);
+  assert_int_equal(bl_model_load(path, &m, &err), 0);
   assert_int_equal(bl_model_check(&m, &err), BL_EINVAL);
   assert_non_null(strstr(err.msg, "bridge.supports = \"soil\" with bridge.spans"));
   bl_model_free(&m);
@@ -441,7 +467,7 @@ static void test_deck_round_trip(void **state) {
                                 "  joints = {\"continuous\", \"joint\"}, ends = {\"clamped\", \"pinned\"} } }");
   bl_model m, back;
   bl_error err;
-  assert_int_equal(bl_model_load(NULL, path, &m, &err), 0);
+  assert_int_equal(bl_model_load(path, &m, &err), 0);
   assert_int_equal(m.deck.n, 3);
   assert_true(m.deck.span[0].L == 17.5 && m.deck.span[0].EI == 2e10 && m.deck.span[0].rhoA == 9000 &&
               m.deck.span[0].zeta == 0.01);
@@ -452,7 +478,7 @@ static void test_deck_round_trip(void **state) {
   char saved[256];
   snprintf(saved, sizeof saved, "%s/chain-saved.lua", tmpdir);
   assert_int_equal(bl_model_save(&m, saved, &err), 0);
-  assert_int_equal(bl_model_load(NULL, saved, &back, &err), 0);
+  assert_int_equal(bl_model_load(saved, &back, &err), 0);
   assert_memory_equal(&m.deck, &back.deck, sizeof m.deck);
   bl_model_free(&back);
   lua_State *L = luaL_newstate();

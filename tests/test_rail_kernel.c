@@ -21,7 +21,7 @@ static bl_plugins *plugins;
 
 static void load(bl_model *m, bl_integrator integ) {
   bl_error e;
-  if (bl_model_load(plugins, "paper-application", m, &e)) fail_msg("%s", e.msg);
+  if (bl_model_load("paper-application", m, &e) || bl_model_ready(plugins, m, NULL, 0, &e)) fail_msg("%s", e.msg);
   m->solver.approach = BL_APPROACH_1;
   m->solver.Nb = 6, m->solver.Nr = 100, m->solver.dt = integ == BL_INTEG_RK4 ? 5e-4 : 1e-3;
   m->solver.integrator = integ;

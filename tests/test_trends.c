@@ -19,7 +19,7 @@ static bl_plugins *plugins;
 
 static void load(bl_model *m) {
   bl_error e;
-  if (bl_model_load(plugins, "paper-application", m, &e)) fail_msg("%s", e.msg);
+  if (bl_model_load("paper-application", m, &e) || bl_model_ready(plugins, m, NULL, 0, &e)) fail_msg("%s", e.msg);
   m->solver.approach = BL_APPROACH_2;
   m->solver.dt = 1e-3;
   m->study.points = 21;

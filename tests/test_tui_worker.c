@@ -40,7 +40,8 @@ static int teardown(void **state) {
 /* paper-verification with Approach 2 and a short speed range */
 static void small_model(bl_model *m, double vmin, double vmax, double step) {
   bl_error err;
-  if (bl_model_load(plugins, "paper-verification", m, &err) != 0) fail_msg("%s", err.msg);
+  if (bl_model_load("paper-verification", m, &err) != 0 || bl_model_ready(plugins, m, NULL, 0, &err) != 0)
+    fail_msg("%s", err.msg);
   assert_int_equal(bl_param_set_string(m, "solver.approach", "2", &err), 0);
   m->study.v_min = vmin, m->study.v_max = vmax, m->study.v_step = step;
   assert_int_equal(bl_model_validate(m, &err, NULL, 0), 0);

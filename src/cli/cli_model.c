@@ -1,11 +1,11 @@
-/* cli_model.c - a command's model: load, --set, plugins, validation. */
+/* cli_model.c - a command's model: the one load path (ballast_lua.h):
+ * load, --set and --approach, then resolve and validate once. */
 #include "cli_model.h"
 
 #include <stdio.h>
 #include <string.h>
 
 #include "ballast/params.h"
-#include "ballast/validate.h"
 #include "cli_term.h"
 
 /* ---- model ----------------------------------------------------------------- */
@@ -23,15 +23,29 @@ static void print_warnings(const char *w) {
   }
 }
 
+/* After a failure of the overridden model: when the model file alone fails
+ * too, its error (located in the file) is the one to fix first, so *err
+ * becomes that; else *err stays the overridden model's.  Only on this error
+ * path is the file read and checked a second time. */
+static void file_error(const char *name, const bl_plugins *p, bl_error *err) {
+  bl_model f;
+  bl_error fe;
+  bl_error_clear(&fe);
+  if (bl_model_load(name, &f, &fe) == 0 && bl_model_ready(p, &f, NULL, 0, &fe) != 0) {
+    bl_model_locate_error(&f, &fe);
+    *err = fe;
+  }
+  bl_model_free(&f);
+}
+
 int cli_model_load(const cli_args *a, const char *name, cli_model *cm) {
   memset(cm, 0, sizeof *cm);
   bl_error err;
   bl_error_clear(&err);
   snprintf(cm->name, sizeof cm->name, "%s", name);
   if (bl_plugins_load(&cm->plugins, &err) != 0) return cli_fail(&err);
-  bl_model_defaults(&cm->m);
   cm->have_model = 1;
-  if (bl_model_load(cm->plugins, name, &cm->m, &err) != 0) return cli_fail(&err);
+  if (bl_model_load(name, &cm->m, &err) != 0) return cli_fail(&err);
   const char *const *sets;
   int nset = cli_values_of(a, "set", &sets);
   for (int k = 0; k < nset; k++) {
@@ -43,17 +57,21 @@ int cli_model_load(const cli_args *a, const char *name, cli_model *cm) {
       return CLI_USAGE; /* a bad override is always a usage error */
     }
   }
-  if (nset > 0 && bl_plugins_resolve(cm->plugins, &cm->m, &err) != 0) return cli_fail(&err);
   /* a single --approach replaces solver.approach before validation, so the
    * checks that depend on the solver (FE mesh, RK4 stability) see it */
+  int overridden = nset > 0;
   const char *const *apps;
   int napp = cli_values_of(a, "approach", &apps);
   if (napp > 0 && !strchr(apps[napp - 1], ',')) {
     const char *v = apps[napp - 1]; /* an invalid one is reported by the command */
     bl_approach app;
-    if (bl_approach_parse(v, &app) == 0) cm->m.solver.approach = app;
+    if (bl_approach_parse(v, &app) == 0) cm->m.solver.approach = app, overridden = 1;
   }
-  if (bl_model_validate(&cm->m, &err, cm->warnings, sizeof cm->warnings) != 0) return cli_fail(&err);
+  if (bl_model_ready(cm->plugins, &cm->m, cm->warnings, sizeof cm->warnings, &err) != 0) {
+    if (overridden) file_error(name, cm->plugins, &err);
+    else bl_model_locate_error(&cm->m, &err);
+    return cli_fail(&err);
+  }
   print_warnings(cm->warnings);
   return 0;
 }

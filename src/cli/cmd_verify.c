@@ -122,8 +122,7 @@ static int plot_case(const char *dir, const vcase *c, const vjob *const jb[3], d
 static int load_case(const bl_plugins *pl, const vcase *c, bl_model *m) {
   bl_error err;
   bl_error_clear(&err);
-  bl_model_defaults(m);
-  if (bl_model_load(pl, c->preset, m, &err) != 0) {
+  if (bl_model_load(c->preset, m, &err) != 0) { /* load -> the case's overrides -> ready */
     bl_error_prefix(&err, "verify case %s: ", c->id);
     return cli_fail(&err);
   }
@@ -132,7 +131,7 @@ static int load_case(const bl_plugins *pl, const vcase *c, bl_model *m) {
       bl_error_prefix(&err, "verify case %s, %s: ", c->id, c->sets[k]);
       return cli_fail(&err);
     }
-  if (bl_plugins_resolve(pl, m, &err) != 0 || bl_model_validate(m, &err, NULL, 0) != 0) {
+  if (bl_model_ready(pl, m, NULL, 0, &err) != 0) {
     bl_error_prefix(&err, "verify case %s: ", c->id);
     return cli_fail(&err);
   }
@@ -211,7 +210,7 @@ int bl_cmd_verify(int argc, char **argv) {
         rc = CLI_USAGE;
       }
     }
-    if (!rc && (bl_plugins_resolve(pl, &femodels[i], &err) != 0 || bl_model_validate(&femodels[i], &err, NULL, 0) != 0))
+    if (!rc && bl_model_ready(pl, &femodels[i], NULL, 0, &err) != 0)
       rc = cli_fail(&err);
   }
   if (rc) {

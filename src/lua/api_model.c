@@ -117,7 +117,11 @@ static int api_load(lua_State *L) {
   bl_api_model *um = new_model(L);
   bl_error err;
   bl_error_clear(&err);
-  if (bl_model_load(bl_api_plugins(L), name, &um->m, &err)) {
+  /* load -> ready: ballast.load has no overrides; m:set marks a model for
+   * a new validation when it is used (bl_api_ready_model) */
+  int rc = bl_model_load(name, &um->m, &err);
+  if (!rc && (rc = bl_model_ready(bl_api_plugins(L), &um->m, NULL, 0, &err))) bl_model_locate_error(&um->m, &err);
+  if (rc) {
     bl_model_free(&um->m);
     return bl_api_raise(L, &err);
   }

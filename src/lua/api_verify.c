@@ -67,13 +67,12 @@ static int vstate_gc(lua_State *L) {
 static void load_case(lua_State *L, const bl_verify_case *c, bl_model *m) {
   bl_error err;
   bl_error_clear(&err);
-  bl_model_defaults(m);
   const bl_plugins *pl = bl_api_plugins(L);
-  int rc = bl_model_load(pl, c->preset, m, &err);
+  int rc = bl_model_load(c->preset, m, &err); /* load -> the case's overrides -> ready */
   if (rc) bl_error_prefix(&err, "verify case %s: ", c->id);
   for (int k = 0; !rc && c->sets[k]; k++)
     if ((rc = bl_model_apply_set(m, c->sets[k], &err))) bl_error_prefix(&err, "verify case %s, %s: ", c->id, c->sets[k]);
-  if (!rc && (bl_plugins_resolve(pl, m, &err) != 0 || bl_model_validate(m, &err, NULL, 0) != 0)) {
+  if (!rc && bl_model_ready(pl, m, NULL, 0, &err) != 0) {
     rc = -1;
     bl_error_prefix(&err, "verify case %s: ", c->id);
   }

@@ -42,13 +42,25 @@ int bl_check_trains_for_span(const bl_plugins *p, const char *list, double span_
                              bl_error *err);
 void bl_check_trains_free(bl_train *t, int n);
 
-/* Load MODEL (a preset name or a path to a Lua model file) into m, starting
- * from defaults; errors name the key path, value with unit, what is allowed,
- * and the file and line.  Resolves train and PSD through plugins and
- * validates the model (with p == NULL only the parameters are read).  m must
- * not own memory on entry; on failure it is left at defaults. */
-int bl_model_load(const bl_plugins *p, const char *name_or_path, bl_model *m, bl_error *err);
-/* Apply one "PATH=VALUE" override (then call bl_plugins_resolve). */
+/* One load path for every front end: bl_model_load, then the front end's
+ * overrides (bl_model_apply_set, --approach, m:set), then bl_model_ready.
+ *
+ * bl_model_load parses MODEL (a preset name or a path to a Lua model file)
+ * into m, starting from defaults: each value is checked against the
+ * parameter table; errors name the key path, value with unit, what is
+ * allowed, and the file and line.  Nothing is resolved or cross-checked.
+ * m must not own memory on entry; on failure it is left at defaults. */
+int bl_model_load(const char *name_or_path, bl_model *m, bl_error *err);
+/* Resolve train, PSD and irregularity file through the plugins (none when
+ * p is NULL) and validate the whole model (bl_model_validate: parameters,
+ * soil, the solver's checks, then the warnings, one per line, into warn
+ * when warn_len > 0).  Once per load, after the overrides. */
+int bl_model_ready(const bl_plugins *p, bl_model *m, char *warn, size_t warn_len, bl_error *err);
+/* Prefix an error of bl_model_ready with m's model file and the line of the
+ * first parameter path the message names ("FILE, line N: "), else with
+ * "model file FILE: "; nothing for a model that has no source. */
+void bl_model_locate_error(const bl_model *m, bl_error *err);
+/* Apply one "PATH=VALUE" override (then bl_model_ready). */
 int bl_model_apply_set(bl_model *m, const char *assignment, bl_error *err);
 /* Write m as a Lua model file that bl_model_load reads back identically. */
 int bl_model_save(const bl_model *m, const char *path, bl_error *err);

@@ -5,8 +5,10 @@
  * access or output, math, string, table) with a memory cap and an
  * instruction budget, so a model file can neither touch the system nor hang
  * the program.  Its table is applied on top of bl_model_defaults() through
- * bl_param_set_*, so one table of parameter descriptors validates model
- * files, --set and the Lua API alike. */
+ * bl_param_set_*, so one table of parameter descriptors checks the values
+ * of model files, --set and the Lua API alike.  Loading only parses:
+ * bl_model_ready (model_ready.c) resolves and validates, after the front
+ * end's overrides. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,7 +17,6 @@
 #include <lauxlib.h>
 #include "ballast/params.h"
 #include "atomic_file.h"
-#include "ballast/validate.h"
 #include "ballast_lua.h"
 #include "lua_util.h"
 #include "model_deck.h"
@@ -123,8 +124,9 @@ done:
 
 /* Prefix a resolution or cross-check error with the file and the line of the
  * first parameter path its message names (e.g. train.name, study.v_min). */
-static void locate_error(const char *path, bl_error *err) {
-  if (!err) return;
+void bl_model_locate_error(const bl_model *m, bl_error *err) {
+  if (!err || !m || !m->source[0]) return;
+  const char *path = m->source;
   const char *first = NULL, *which = NULL;
   for (const bl_param *q = bl_params(); q->path; q++) {
     const char *at = strstr(err->msg, q->path);
@@ -150,21 +152,14 @@ static void locate_error(const char *path, bl_error *err) {
     bl_error_prefix(err, "model file %s: ", path);
 }
 
-int bl_model_load(const bl_plugins *p, const char *name_or_path, bl_model *m, bl_error *err) {
+int bl_model_load(const char *name_or_path, bl_model *m, bl_error *err) {
   bl_model_defaults(m);
   if (!name_or_path || !*name_or_path)
     return bl_error_set(err, BL_EINVAL, "MODEL: expected a preset name or a model file path");
   char path[512];
   int rc = model_path(name_or_path, path, sizeof path, err);
   if (!rc) rc = load_table(path, m, err);
-  if (!rc) {
-    snprintf(m->source, sizeof m->source, "%s", path);
-    if (p) {
-      rc = bl_plugins_resolve(p, m, err);
-      if (!rc) rc = bl_model_validate(m, err, NULL, 0);
-      if (rc) locate_error(path, err);
-    }
-  }
+  if (!rc) snprintf(m->source, sizeof m->source, "%s", path);
   if (rc) {
     bl_model_free(m);
     bl_model_defaults(m);

@@ -100,7 +100,6 @@ void tui_app_model_changed(tui_app *a) {
 
 int tui_app_init(tui_app *a, const char *model, bl_error *err) {
   memset(a, 0, sizeof *a);
-  bl_model_defaults(&a->model);
   bl_error e;
   bl_error_clear(&e);
   if (bl_plugins_load(&a->plugins, &e) != 0) {
@@ -110,8 +109,14 @@ int tui_app_init(tui_app *a, const char *model, bl_error *err) {
     a->plugins = NULL;
     tui_app_status(a, 1, "plugins: %s", e.msg);
   }
-  int rc = bl_model_load(a->plugins, model ? model : "paper-application", &a->model, err);
+  /* load -> ready (the workbench has no overrides at start; without
+   * plugins only the parameters are read) */
+  int rc = bl_model_load(model ? model : "paper-application", &a->model, err);
+  if (!rc && a->plugins && (rc = bl_model_ready(a->plugins, &a->model, NULL, 0, err)))
+    bl_model_locate_error(&a->model, err);
   if (rc) {
+    bl_model_free(&a->model);
+    bl_model_defaults(&a->model);
     bl_plugins_free(a->plugins);
     a->plugins = NULL;
     return rc;

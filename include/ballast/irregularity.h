@@ -48,6 +48,15 @@ int bl_profile_none(bl_profile **out, bl_error *err);
 void bl_profile_eval(const bl_profile *p, double x, double *r, double *r1, double *r2);
 void bl_profile_free(bl_profile *p);
 
+/* An irregularity CSV on the text src[0..len) (NUL-terminated at len,
+ * modified in place) into malloc'ed arrays: x [m] strictly increasing,
+ * |r| <= 0.1 m, at least 2 rows; an optional header row, ',' ';' or blanks
+ * between the two columns, '#' comments, any line ending, a UTF-8 byte
+ * order mark.  path only names the file in messages (the text of a bad
+ * line is never shown).  The fuzz target's entry. */
+int bl_irregularity_csv_buffer(char *src, size_t len, const char *path, double **x, double **r,
+                               int *n, bl_error *err);
+
 /* Uniform double in [0,1) from (seed, stream, index): splitmix64-based, portable. */
 double bl_rand_uniform(uint64_t seed, uint64_t stream, uint64_t index);
 

@@ -84,12 +84,5 @@ int bl_plugins_kx_rule(const bl_plugins *reg, const char *name, const bl_model *
 int bl_plugins_psd(const bl_plugins *reg, const char *name, double lambda_min, double lambda_max,
                    bl_psd *psd, bl_error *err);
 
-/* Read an irregularity CSV (x [m], r [m]; optional header row; ',' ';' or
- * blanks between the two columns; '#' comments) into malloc'ed arrays. */
-int bl_irregularity_csv(const char *path, double **x, double **r, int *n, bl_error *err);
-/* The same on the text src[0..len) (NUL-terminated at len, modified in
- * place); path only names the file in messages.  The fuzz target's entry. */
-int bl_irregularity_csv_buffer(char *src, size_t len, const char *path, double **x, double **r,
-                               int *n, bl_error *err);
 
 #endif

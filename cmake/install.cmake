@@ -3,6 +3,7 @@
 #   bin/ballast                      the program
 #   share/ballast/models/*.lua       the presets
 #   share/ballast/plugins/...        the shipped plugins
+#   share/ballast/studies/*.lua      the study scripts (ballast run; paper-reproduction.md)
 #   share/man/man1/ballast.1         the manual page
 #   share/doc/ballast/...            the documentation
 #   lib/<multiarch>/libballast.a     the core (include/ballast/), lib/.../pkgconfig/ballast.pc
@@ -19,6 +20,7 @@ endif()
 
 install(TARGETS ballast RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY share/ballast/models DESTINATION ${BALLAST_INSTALL_DATADIR})
+install(DIRECTORY share/ballast/studies DESTINATION ${BALLAST_INSTALL_DATADIR})
 install(DIRECTORY plugins/ DESTINATION ${BALLAST_INSTALL_DATADIR}/plugins)
 install(FILES share/man/man1/ballast.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY share/doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -24,6 +24,7 @@ cmake --build "$tmp/b" --target ballast -j2 >"$tmp/build.log" 2>&1 || { tail -30
 cmake --install "$tmp/b" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; exit 1; }
 P=$tmp/prefix
 for f in bin/ballast share/ballast/models/paper-full.lua share/ballast/plugins/trains/ice3.lua \
+         share/ballast/studies/fig10.lua share/ballast/studies/figlib.lua \
          share/man/man1/ballast.1 share/doc/ballast/cli.md include/ballast/ballast.h; do
   [ -e "$P/$f" ] || fail "not installed: $f"
 done

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # lua_fig10_test.sh - `ballast run` end to end (issue 6): a reduced
-# scripts/fig10.lua (Approach 2, speeds 50..70 step 1 around the main peak)
+# share/ballast/studies/fig10.lua (Approach 2, speeds 50..70 step 1 around the main peak)
 # must show the main displacement peak moving to higher speed and lower
 # value as kx grows (paper Fig. 10a); Ctrl-C exits 130; a failing script
 # exits non-zero with its traceback; ballast.table prints aligned columns.
@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # 1. reduced Fig. 10
 start=$(date +%s)
-"$bin" run "$src/scripts/fig10.lua" --approach 2 --speeds 50:70:1 --out "$tmp/fig10" >"$tmp/out.txt" 2>"$tmp/err.txt" ||
+"$bin" run "$src/share/ballast/studies/fig10.lua" --approach 2 --speeds 50:70:1 --out "$tmp/fig10" >"$tmp/out.txt" 2>"$tmp/err.txt" ||
   { cat "$tmp/err.txt" >&2; fail "fig10.lua failed"; }
 echo "fig10.lua (Approach 2, 21 speeds x 5 kx): $(( $(date +%s) - start )) s"
 cat "$tmp/out.txt"

@@ -14,7 +14,7 @@ static const cli_cmd run_cmd = {
     "Run a Lua 5.4 study script with the ballast module (models, solvers, spectra).",
     "Every argument after SCRIPT.lua is passed to the script (ballast.args, arg[1..]);\n"
     "options after the script name are the script's, not ballast's.  Scripts shipped\n"
-    "with ballast are in scripts/*.lua; the API is described in share/doc/.",
+    "with ballast are in share/ballast/studies/*.lua; the API is described in share/doc/.",
     run_opts, 1, 1};
 
 int bl_cmd_run(int argc, char **argv) {

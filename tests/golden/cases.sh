@@ -46,6 +46,6 @@ g - spectrum paper-verification --set irregularity.kind=psd --approach 2 \
 g - spectrum paper-full --approach 1 --speeds 60:70:10 --seeds 3:4 --cutoff paper --csv seeds-full-a1.csv
 
 # The Lua figure scripts at two speeds (PNG files are not compared).
-g - run "$SRC/scripts/fig10.lua" --approach 2 --speeds 60,70 --out fig10
-g - run "$SRC/scripts/fig12.lua" --speeds 60,70 --out fig12
-g - run "$SRC/scripts/fig14.lua" --approach 2 --speeds 60,70 --out fig14
+g - run "$SRC/share/ballast/studies/fig10.lua" --approach 2 --speeds 60,70 --out fig10
+g - run "$SRC/share/ballast/studies/fig12.lua" --speeds 60,70 --out fig12
+g - run "$SRC/share/ballast/studies/fig14.lua" --approach 2 --speeds 60,70 --out fig14

@@ -11,7 +11,7 @@
 -- Self-consistent version: kx <- kx(u0eq(w_b0(kx))), where w_b0(kx) is the
 -- displacement peak of the spectrum computed with that kx, until the change
 -- is below --tol (default 0.5 %), printing the iteration history.
---   ballast run scripts/kx-regression.lua [--approach 2] [--speeds A:B:S] [--out DIR]
+--   ballast run share/ballast/studies/kx-regression.lua [--approach 2] [--speeds A:B:S] [--out DIR]
 --       [--from DIR_OF_FIG10] [--model paper-application] [--tol 0.005] [--maxit 15]
 local ballast = require "ballast"
 local fig = require "figlib"

@@ -4,7 +4,7 @@
 -- damping cob = 8.7e3 N s/m^2, and without and with the sleeper mass
 -- 500 kg/m moved from the bridge to the rail.  Panel a shows the relative
 -- displacement max |w_b,rel| of eq. (49), panel b the acceleration.
---   ballast run scripts/fig14.lua [--approach 2] [--speeds 50:70:1] [--out DIR]
+--   ballast run share/ballast/studies/fig14.lua [--approach 2] [--speeds 50:70:1] [--out DIR]
 local ballast = require "ballast"
 local fig = require "figlib"
 

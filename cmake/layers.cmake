@@ -44,7 +44,7 @@ set(BALLAST_PUBLIC_io output outpath provenance plot check_output check_ladder_o
 # headers of a front end's directory that the layers above it may include
 set(BALLAST_EXPORT_io atomic_file.h)
 set(BALLAST_EXPORT_mpi mpi_api.h)
-set(BALLAST_EXPORT_lua ballast_lua.h plugins_internal.h)
+set(BALLAST_EXPORT_lua ballast_lua.h plugins_api.h)
 set(BALLAST_EXPORT_tui tui.h)
 
 function(ballast_check_layers src out_var)

@@ -32,7 +32,7 @@
 #include "ballast/kx_rule.h"
 #include "ballast/montecarlo.h"
 #include "ballast_lua.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 static void loads_train(bl_train *t, const char *name, double f) {
   bl_error e;

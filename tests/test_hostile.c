@@ -18,7 +18,7 @@
 #include "ballast/output.h"
 #include "ballast_lua.h"
 #include "lua_util.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 static double now(void) {
   struct timespec ts;

@@ -18,7 +18,7 @@
 #include <lualib.h>
 #include "ballast/params.h"
 #include "ballast_lua.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 #define G 9.81
 

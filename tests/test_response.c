@@ -42,7 +42,7 @@ static void test_cutoff_choice(void **state) {
   double f1 = M_PI / (2 * m.bridge.L * m.bridge.L) * sqrt(m.bridge.EI / m.bridge.rhoA);
   double expect = fmax(30, fmax(1.5 * f1, 9 * f1));
   /* the frequency limit, and the paper's cutoff at it */
-  assert_true(fabs(bl_spectrum_default_cutoff(&m) - expect) < 1e-6 * expect);
+  assert_true(fabs(bl_response_freq_limit(&m) - expect) < 1e-6 * expect);
   assert_true(fabs(bl_response_cutoff_rule(&m, 0, BL_CUTOFF_PAPER) - expect) < 1e-6 * expect);
   /* the EN (default) low-pass: the zero-phase gain of the bilinear 4th-order
    * Butterworth, G = 1/(1 + (tan(pi f/fs)/tan(pi fc/fs))^8), is 0.995 at the

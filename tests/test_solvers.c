@@ -61,7 +61,7 @@ static bl_spectrum_row peaks(const bl_model *m, bl_approach a, double v) {
   bl_run_info ri;
   bl_history h = run(m, a, v, 3, x, &ri);
   bl_spectrum_row row;
-  bl_history_peaks(&h, m->bridge.L, bl_spectrum_default_cutoff(m), &row);
+  bl_history_peaks(&h, m->bridge.L, bl_response_freq_limit(m), &row);
   bl_history_free(&h);
   return row;
 }
@@ -487,7 +487,7 @@ static void test_modal_peaks(void **st) {
       m.bridge.supports = sup ? BL_SUPPORT_SOIL : BL_SUPPORT_RIGID;
       bl_solver *s;
       assert_int_equal(bl_solver_new_approach(&m, ap[a], &s, &e), 0);
-      double v = 45, cut = bl_spectrum_default_cutoff(&m);
+      double v = 45, cut = bl_response_freq_limit(&m);
       bl_spectrum_opts so = {.npoints = np, .cutoff_Hz = cut, .threads = 1};
       bl_spectrum sp;
       assert_int_equal(bl_spectrum_run(s, &v, 1, &so, &sp, &e), 0);

@@ -1,5 +1,5 @@
 /* chain.h - natural modes of a chain of Euler-Bernoulli spans on rigid
- * supports (issue 22; share/doc/model.md "Multi-span decks").
+ * supports (share/doc/model.md "Multi-span decks").
  *
  * Span s (local 0 <= xi <= L_s, k_s^4 = omega^2 rhoA_s / EI_s):
  *   phi_s = a cos(k xi) + b sin(k xi) + c e^(-k xi) + d e^(-k (L_s - xi))

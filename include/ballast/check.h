@@ -74,7 +74,7 @@ typedef struct bl_check_opts {
   /* progress: done / total crossings so far (serialised calls) */
   void (*progress)(void *ctx, int done, int total);
   void *progress_ctx;
-  bl_check_en_opts en;       /* EN 1991-2 steps of issue 21 (check_en.h) */
+  bl_check_en_opts en;       /* the EN 1991-2 steps (check_en.h) */
 } bl_check_opts;
 
 typedef struct bl_check_speed {

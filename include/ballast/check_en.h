@@ -1,5 +1,5 @@
 /* check_en.h - the steps of EN 1991-2 that the check adds to its speed
- * sweep (issue 21): the dynamic factors (L_Phi, Phi_2, Phi_3, phi'';
+ * sweep: the dynamic factors (L_Phi, Phi_2, Phi_3, phi'';
  * en1991_factors.h), the pre-check of 6.4.4 (en1991_precheck.h), the
  * edition whose clause numbers are used, and (filled by check_bounds.c and
  * check_refine.c) the mass bounds of 6.4.6.3.2 and the refined resonance

@@ -1,4 +1,4 @@
-/* check_ladder.h - the decomposition ladder of the EN 1991-2 check (issue 20,
+/* check_ladder.h - the decomposition ladder of the EN 1991-2 check (share/doc/check.md,
  * `ballast check --explain`, Lua ballast.check{explain = true}): one ladder of
  * models on the same trains and speeds, each rung changing one thing, so that
  * the reduction of the acceleration envelope by the track-bridge interaction

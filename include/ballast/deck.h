@@ -1,4 +1,4 @@
-/* deck.h - the deck layout of a multi-span bridge (issue 22): a chain of
+/* deck.h - the deck layout of a multi-span bridge (share/doc/model.md): a chain of
  * spans, each with its own L, EI, rhoA, zeta, the kind of every interior
  * support and the two end conditions.  Plain data inside bl_model (fixed
  * arrays, so a struct copy copies it).  n = 0 is the single span of

@@ -19,7 +19,7 @@ typedef struct bl_info {
   double v_res[BL_INFO_MODES][4];        /* eq. (45): v_i^(m), i = 1..4 [m/s] */
   double cutoff_Hz;                      /* EN 1991-2 filter cutoff */
   char warnings[4096];
-  /* a chain (bridge.spans, issue 22): f_rigid_Hz and f_Hz are both the
+  /* a chain (bridge.spans): f_rigid_Hz and f_Hz are both the
    * chain's modes on rigid supports (chain.h), zeta their energy-weighted
    * span damping, and each mode's group of spans (0-based, first..last) */
   int chain;

@@ -1,4 +1,4 @@
-/* kx_rule.h - amplitude-dependent ballast inside a run (issue 20, section 2):
+/* kx_rule.h - amplitude-dependent ballast inside a run (share/doc/check.md):
  * each speed gets its own equivalent-linear longitudinal ballast stiffness kx
  * (and damping cx, when the regression gives one) from that speed's own
  * deflection, through a kx(u0) regression such as Stollwitzer's, eq. (47) of

@@ -79,7 +79,7 @@ typedef struct bl_model {
 
 /* Evaluation points x_i = i Lb/(N-1) on the bridge (study.points, --points,
  * the Lua 'points'): N = 2 gives only the supports, where nothing moves, and
- * a result of zeros (issue 25 item 4), so at least one interior point. */
+ * a result of zeros, so at least one interior point. */
 #define BL_POINTS_MIN 3
 #define BL_POINTS_MAX 10001
 
@@ -104,7 +104,7 @@ void bl_model_free(bl_model *m);
 int bl_model_check(const bl_model *m, bl_error *err);
 
 /* 1 when the model has a deck layout (bridge.spans given, deck.n >= 1):
- * only the solvers that take a chain accept it (issue 22). */
+ * only the solvers that take a chain accept it. */
 int bl_model_is_chain(const bl_model *m);
 
 /* Derived quantities. */

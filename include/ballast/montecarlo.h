@@ -1,5 +1,5 @@
 /* montecarlo.h - response spectra over random track-irregularity
- * realisations (issue 8): work items, their schedule, the runner and the
+ * realisations: work items, their schedule, the runner and the
  * statistics per speed.
  *
  * A job is nsets parameter sets (models) x nseeds irregularity seeds x

@@ -1,6 +1,5 @@
-/* outpath.h - output names checked before any computation (libballast_io;
- * issue 25 item 11, issue 24 items 3-4): a name that cannot be written is
- * refused before a long run, never after it.  Every function returns 0 or
+/* outpath.h - output names checked before any computation (libballast_io):
+ * a name that cannot be written is refused before a long run, never after it.  Every function returns 0 or
  * fills err (BL_EINVAL: a name that can never work, BL_EIO: the file system
  * refuses it) with the name escaped. */
 #ifndef BALLAST_OUTPATH_H

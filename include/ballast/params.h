@@ -38,8 +38,8 @@ int bl_param_get_number(const bl_model *m, const char *path, double *value, bl_e
 int bl_param_get_string(const bl_model *m, const char *path, char *buf, size_t len, bl_error *err);
 /* A decimal number, the only syntax documented for options, --set and
  * profile files: blanks, [+-] digits [. digits] [e [+-] digits] (or . digits);
- * no hexadecimal (0x10), inf or nan, which strtod also reads (issue 25 item
- * 26).  *end: past the number.  Returns BL_NUM_OK with a finite *v,
+ * no hexadecimal (0x10), inf or nan, which strtod also reads.
+ * *end: past the number.  Returns BL_NUM_OK with a finite *v,
  * BL_NUM_SYNTAX when no decimal number starts at s, BL_NUM_HUGE beyond
  * +-DBL_MAX, BL_NUM_TINY for a nonzero value below DBL_MIN (subnormal, or
  * rounded to 0). */
@@ -50,7 +50,7 @@ const char *bl_parse_decimal_reason(int code);
 
 /* v in the shortest %g form that reads back as v (up to 17 digits), so that
  * a refused value never prints as its limit ("10.000001 m/s is not allowed
- * (<= 10)", issue 25 item 16).  Writes and returns buf (BL_NUM_BUF bytes). */
+ * (<= 10)").  Writes and returns buf (BL_NUM_BUF bytes). */
 #define BL_NUM_BUF 32
 const char *bl_fmt_num(double v, char *buf);
 

@@ -1,5 +1,5 @@
 /* provenance.h - what makes a report traceable for a calculation note
- * (libballast_io; issue 24 item 5): the command line, every --set override,
+ * (libballast_io): the command line, every --set override,
  * the model file and the plugin files with their SHA-256, the ballast
  * version and git commit, and the date. */
 #ifndef BALLAST_PROVENANCE_H

@@ -30,9 +30,11 @@ double bl_en_cutoff_of_modes(const bl_bridge_modes *bm);
  * low-pass cutoff at f_lim itself, where the zero-phase filter halves a mode
  * (gain 0.5). */
 int bl_response_cutoff_find(const bl_model *m, double requested_Hz, double *cutoff_Hz, bl_error *err);
-/* The same without the error: the frequency limit, or 0 when the bridge
- * modes fail (bl_response_cutoff_check then refuses it). */
-double bl_spectrum_default_cutoff(const bl_model *m);
+/* The same without a request and without the error: solver.accel_cutoff
+ * when set, else the frequency limit f_lim (not the EN rule's design
+ * cutoff below it); 0 when the bridge modes fail (bl_response_cutoff_check
+ * then refuses it). */
+double bl_response_freq_limit(const bl_model *m);
 
 /* Which low-pass the filtered accelerations get when no cutoff is asked for
  * and solver.accel_cutoff is 0 (share/doc/output-formats.md):

@@ -64,7 +64,7 @@ int bl_train_finish(bl_train *t, bl_error *err);
 /* Total axle count and length over couplers [m]. */
 int bl_train_axle_count(const bl_train *t);
 double bl_train_length(const bl_train *t);
-/* Static load on the track (issue 25 item 27): the axle loads on any
+/* Static load on the track: the axle loads on any
  * BL_LOAD_WINDOW_M of track add up to at most BL_LOAD_WINDOW_MAX_N.  Two
  * wheelsets cannot stand closer than a wheel diameter (about 0.6 to 1 m), so
  * 1 m of track carries at most one axle of a real train, and the bound is the

@@ -15,7 +15,8 @@ typedef struct cli_opt {
 typedef struct cli_cmd {
   const char *name;     /* "spectrum" */
   const char *usage;    /* "MODEL [options]" */
-  const char *summary;  /* one line, also in `ballast --help` */
+  const char *summary;  /* the first paragraph of CMD --help (refilled; `ballast --help`
+                           lists the commands with main.c's own one-line summaries) */
   const char *details;  /* paragraph(s) for CMD --help, or NULL */
   const cli_opt *opts;  /* terminated by a NULL name */
   int min_pos, max_pos; /* number of positional arguments allowed */

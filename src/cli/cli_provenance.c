@@ -5,7 +5,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 int cli_prov_init(cli_prov *cp, int argc, char **argv, const cli_args *a, const cli_model *cm) {
   memset(cp, 0, sizeof *cp);

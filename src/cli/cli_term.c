@@ -15,7 +15,7 @@
 /* ---- messages ------------------------------------------------------------ */
 
 /* Messages quote command-line arguments, which may hold ESC, CR or a
- * newline: control characters go out as \xNN, never raw (issue 25 item 15). */
+ * newline: control characters go out as \xNN, never raw. */
 static void message(const char *prefix, const char *msg, int keep_newlines) {
   char shown[16384];
   bl_text_escape(msg, shown, sizeof shown, keep_newlines);
@@ -89,7 +89,7 @@ void cli_sigint_restore(void) {
 /* The write-out: a Ctrl-C kills a running gnuplot at once (the plot fails
  * with BL_ECANCEL, its temporary file is removed) and the later plots are
  * skipped, while the CSV, JSON and report files are still written; a second
- * one ends the program (issue 25 item 24). */
+ * one ends the program. */
 void cli_writeout_begin(void) {
   wo_installed = install_on(&cli_plot_cancel, &old_wo);
   bl_plot_set_cancel(&cli_plot_cancel);

@@ -54,7 +54,7 @@ int cli_cutoff(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, doub
   if (bl_response_cutoff_check(*cutoff, m->solver.dt, &err)) {
     if (rule == BL_CUTOFF_EN && !(requested_Hz > 0) && !(m->solver.accel_cutoff > 0))
       return cli_usage("%s (the EN low-pass with gain 0.995 at the frequency limit %.1f Hz; --cutoff paper "
-                       "filters at the limit itself)", err.msg, bl_spectrum_default_cutoff(m));
+                       "filters at the limit itself)", err.msg, bl_response_freq_limit(m));
     return cli_usage("%s", err.msg);
   }
   return 0;

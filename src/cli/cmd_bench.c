@@ -41,7 +41,7 @@ static int count_push(void *ctx, double t, const double *w, const double *a, con
   return 0;
 }
 
-/* The bridge-only check of the ten HSLM-A trains (benchmark of issue 11):
+/* The bridge-only check of the ten HSLM-A trains (the check's benchmark, share/doc/performance.md):
  * plan per train, speeds in parallel; wall and process CPU time. */
 static int bench_moving_loads(cli_model *cm) {
   enum { NT = 10, NV = 121 };

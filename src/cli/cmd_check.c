@@ -1,4 +1,4 @@
-/* cmd_check.c - `ballast check` (issue 11): the EN 1991-2 dynamic check of a
+/* cmd_check.c - `ballast check`: the EN 1991-2 dynamic check of a
  * bridge for a line speed, with the standard's bridge-only model and/or the
  * track-bridge interaction model of the paper side by side (check.h).  A
  * table per solver on stdout, --json, --out DIR (Markdown report, PNG plots,
@@ -21,7 +21,7 @@
 #include "cli_provenance.h"
 #include "cmd_check_en.h"
 #include "commands.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 static const cli_opt check_opts[] = {
     CLI_OPT_SET,
@@ -222,7 +222,7 @@ int bl_cmd_check(int argc, char **argv) {
   if (!(o.fractile_pct > 0 && o.fractile_pct <= 100))
     return cli_usage("--fractile: %s %% is not allowed (0 < P <= 100)", bl_fmt_num(o.fractile_pct, (char[BL_NUM_BUF]){0}));
   if (o.nseeds && o.nseeds < bl_mc_fractile_seeds_needed(o.fractile_pct))
-    /* as spectrum --fractiles (issue 25 item 21) */
+    /* as spectrum --fractiles: too few seeds for the fractile */
     fprintf(stderr, "warning: --fractile %g with %d seeds: the %g %% fractile needs at least %d seeds to mean more "
                     "than the largest values (it interpolates between the two largest here)\n",
             o.fractile_pct, o.nseeds, o.fractile_pct, bl_mc_fractile_seeds_needed(o.fractile_pct));
@@ -230,7 +230,7 @@ int bl_cmd_check(int argc, char **argv) {
   if ((rc = cli_run_options(&a, 1, &ro))) return rc;
   if (ro.points) o.npoints = ro.points;
   if (ro.threads) o.threads = ro.threads;
-  if ((rc = cli_check_en_opts(&a, &o.en))) return rc; /* issue 21 options (cmd_check_en.c) */
+  if ((rc = cli_check_en_opts(&a, &o.en))) return rc; /* the EN 1991-2 steps' options (cmd_check_en.c) */
   const char *json = cli_str(&a, "json"), *out = cli_str(&a, "out");
   int explain = cli_flag(&a, "explain");
   const char *dz = cli_str(&a, "delta-zeta");

@@ -1,4 +1,4 @@
-/* cmd_check_en.c - `ballast check` options of the EN 1991-2 steps (issue 21). */
+/* cmd_check_en.c - `ballast check` options of the EN 1991-2 steps (check_en.h). */
 #include <string.h>
 #include "cmd_check_en.h"
 

@@ -1,5 +1,5 @@
 /* cmd_check_en.h - the options of `ballast check` for the EN 1991-2 steps
- * of issue 21 (--edition, ...), parsed into bl_check_en_opts. */
+ * (--edition, ...), parsed into bl_check_en_opts. */
 #ifndef BALLAST_CMD_CHECK_EN_H
 #define BALLAST_CMD_CHECK_EN_H
 

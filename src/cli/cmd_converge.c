@@ -1,4 +1,4 @@
-/* cmd_converge.c - `ballast converge MODEL --speed V` (issue 4): the peaks
+/* cmd_converge.c - `ballast converge MODEL --speed V`: the peaks
  * for Nr in {25, 50, 100, 200} (Approach 1) and for dt and dt/2, with the
  * relative change from the previous row, so a user sees when a model is
  * converged.  Each case is one crossing evaluated like a spectrum row. */
@@ -24,7 +24,7 @@ static const cli_cmd converge_cmd = {
     "Peaks of one crossing for Nr = 25, 50, 100, 200 rail modes (Approach 1) and for the time\n"
     "step dt and dt/2, with the relative change from the row before.",
     "Raw accelerations depend on how finely high frequencies are resolved; compare the\n"
-    "filtered ones (issue 3).  Rows that fail (e.g. a divergent integration) say why.",
+    "filtered ones.  Rows that fail (e.g. a divergent integration) say why.",
     converge_opts, 1, 1};
 
 typedef struct conv_case {

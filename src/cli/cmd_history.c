@@ -1,4 +1,4 @@
-/* cmd_history.c - `ballast history MODEL --speed V` (issue 3): one crossing,
+/* cmd_history.c - `ballast history MODEL --speed V`: one crossing,
  * bridge displacement and acceleration at points and the axle contact
  * forces over time; a summary of the maxima at each point on stdout. */
 #include <stdio.h>
@@ -137,7 +137,7 @@ int bl_cmd_history(int argc, char **argv) {
   cli_sigint_restore();
   int run_status = 0;
   if (r == BL_ECANCEL && !cli_cancel && h.nt == 0) {
-    /* no Ctrl-C: the recorder could not allocate the history (issue 15.9) */
+    /* no Ctrl-C: the recorder could not allocate the history: out of memory, not interrupted */
     fprintf(stderr,
             "ballast: out of memory: the history of %d points and %d axles over %ld time steps needs "
             "about %.3g GB; use fewer --at points, a higher speed or a larger solver.dt\n",
@@ -175,7 +175,7 @@ int bl_cmd_history(int argc, char **argv) {
   bl_response_filter_name(&cm.m, requested, rule, fname, sizeof fname);
   if (strncmp(fname, "filtered EN", 11) == 0)
     fprintf(tf, "filtered: zero-phase low-pass at %.1f Hz (EN: gain 0.995 at the frequency limit %.1f Hz, as `ballast "
-            "check`)\n", cutoff, bl_spectrum_default_cutoff(&cm.m));
+            "check`)\n", cutoff, bl_response_freq_limit(&cm.m));
   else
     fprintf(tf, "filtered: zero-phase low-pass at %.1f Hz\n", cutoff);
 

@@ -1,4 +1,4 @@
-/* cmd_info.c - `ballast info MODEL [--set ...] [--json]` (issue 2): what an
+/* cmd_info.c - `ballast info MODEL [--set ...] [--json]`: what an
  * engineer checks before a run.  JSON keys: share/doc/info-json.md. */
 #include <math.h>
 #include <stdio.h>

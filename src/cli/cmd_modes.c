@@ -1,4 +1,4 @@
-/* cmd_modes.c - `ballast modes MODEL [--json]` (issue 4): natural
+/* cmd_modes.c - `ballast modes MODEL [--json]`: natural
  * frequencies and damping ratios of the coupled track-bridge(-soil) system
  * without the train, and the stiffening of Sect. 5.4.1: the first frequency
  * for kx x {0, 0.5, 1, 2, 5, 10}. */

@@ -1,4 +1,4 @@
-/* cmd_seeds.c - `ballast spectrum MODEL --seeds A:B` (issue 8): one response
+/* cmd_seeds.c - `ballast spectrum MODEL --seeds A:B`: one response
  * spectrum per irregularity seed A..B, then per speed the mean, sample
  * standard deviation, fractiles, minimum and maximum over the seeds of each
  * response quantity, as CSV and as an envelope-band plot.  The work items

@@ -1,4 +1,4 @@
-/* cmd_spectrum.c - `ballast spectrum` (issue 3): maxima over time and points
+/* cmd_spectrum.c - `ballast spectrum`: maxima over time and points
  * of |w_b|, |a_b| (raw and filtered) and |w_b,rel| (eq. 49) for each speed,
  * speeds in parallel inside bl_spectrum_run.  On Ctrl-C the speeds already
  * done are written to every requested output and the exit status is 130.
@@ -16,7 +16,7 @@
 #include "cli_plot.h"
 #include "commands.h"
 #include "mpi_api.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 static const cli_opt spectrum_opts[] = {
     CLI_OPT_SET,
@@ -160,7 +160,7 @@ static void vary_label(const vary_spec *vs, double v, int prec, char *buf, size_
 }
 
 /* Labels of the n values v with the fewest digits (at least 4) that tell
- * them apart (issue 25 item 23: 1 and 1.00001 were both "1"); the index of a
+ * them apart (1 and 1.00001 are not both "1"); the index of a
  * value equal to an earlier one (which no digits tell apart), else -1. */
 static int vary_labels(const vary_spec *vs, const double *v, int n, char (*labels)[96]) {
   for (int i = 0; i < n; i++)

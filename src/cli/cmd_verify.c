@@ -1,10 +1,10 @@
-/* cmd_verify.c - `ballast verify [--quick] [--out DIR]` (issue 5): the
+/* cmd_verify.c - `ballast verify [--quick] [--out DIR]`: the
  * verification set of Sect. 5.1 (Figs. 7-9) plus the soil-supported bridge of
  * Sect. 5.4.3, run with Approach 1, Approach 2 and the independent FE
  * reference; a table of maxima, relative differences and NRMSE, PNG
  * overlays of the histories and the Markdown report DIR/verification.md.
  *
- * Acceptance (issue 5): Approach 1 vs FE displacement maxima within 2 % and
+ * Acceptance (share/doc/verification.md): Approach 1 vs FE displacement maxima within 2 % and
  * NRMSE within 3 %; accelerations low-pass filtered at the EN 1991-2 cutoff
  * within 5 % in maxima and 8 % in NRMSE.  Approach 2 vs 1 is reported only.
  * NRMSE = RMS(y - y_ref) / RMS(y_ref) over the common time range.

@@ -82,7 +82,7 @@ static int dispatch(int argc, char **argv) {
 void openblas_set_num_threads(int);
 
 /* Numbers are parsed and printed with a decimal point on this thread
- * whatever the process locale becomes (issue 25.10); static, so that the
+ * whatever the process locale becomes; static, so that the
  * object stays reachable. */
 static locale_t c_numeric;
 
@@ -90,9 +90,8 @@ int main(int argc, char **argv) {
   openblas_set_num_threads(1);
   /* A file size limit (ulimit -f) must not kill a writer silently and leave
    * its temporary file: with SIGXFSZ ignored, the write fails with EFBIG,
-   * the temporary file is removed and the message names the file (issue 25
-   * item 13).  gnuplot inherits the ignored signal, and its truncated PNG is
-   * refused.  A broken pipe (`ballast ... --csv - | head`) ends the program
+   * the temporary file is removed and the message names the file.  gnuplot
+   * inherits the ignored signal, and its truncated PNG is refused.  A broken pipe (`ballast ... --csv - | head`) ends the program
    * quietly, as it does any filter: SIGPIPE has its default action even
    * when the caller ignored it. */
   signal(SIGXFSZ, SIG_IGN);

@@ -1,5 +1,5 @@
 /* deck.c - the deck layout of a multi-span bridge: names, range checks and
- * positions (deck.h, issue 22).  Each span value is checked against the
+ * positions (deck.h; share/doc/model.md "Multi-span decks").  Each span value is checked against the
  * descriptor of the single-span parameter it stands for (bridge.L, EI,
  * rhoA, zeta in params.c), so the ranges and messages are the same. */
 #include <stdio.h>

@@ -1,5 +1,5 @@
 /* params.c - the parameter table: every path of the model with unit,
- * default, range and meaning (issue 2).  Defaults are the paper's Sect. 5.1
+ * default, range and meaning.  Defaults are the paper's Sect. 5.1
  * verification case (Tables 1-2); presets override them. */
 #include <ctype.h>
 #include <errno.h>
@@ -293,7 +293,7 @@ int bl_param_set_string(bl_model *m, const char *path, const char *value, bl_err
     char *e2;
     long long exact = strtoll(s, &e2, 10);
     while (isspace((unsigned char)*e2)) e2++;
-    /* v in double first: (long long)v is undefined from 2^63 on (issue 25.18) */
+    /* v in double first: (long long)v is undefined from 2^63 on */
     if (!*e2 && (errno == ERANGE || (double)exact != v || v >= 0x1p63 || (long long)v != exact))
       return bl_error_set(err, BL_EINVAL,
                           "%s = %s cannot be kept exactly (integers above 2^53 = 9007199254740992 are "

@@ -16,7 +16,7 @@ static atomic_uint tmp_counter;
 
 /* The temporary name is short and of fixed length in the directory of path
  * (".ballast-<pid>-<n>.tmp"), so an output name that is valid (up to
- * NAME_MAX bytes) stays valid however long it is (issue 25 item 22). */
+ * NAME_MAX bytes) stays valid however long it is. */
 int bl_afile_tmpname(const char *path, char *buf, size_t len) {
   unsigned n = atomic_fetch_add(&tmp_counter, 1u);
   const char *slash = strrchr(path, '/');

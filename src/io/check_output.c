@@ -257,7 +257,7 @@ int bl_write_check_report_traced(const char *dir, const char *model_name, const 
           BALLAST_VERSION, r0->line_speed_kmh, r0->v_min, r0->v_max_checked, 3.6 * r0->v_min,
           3.6 * r0->v_max_checked, r0->v_step, r0->nspeeds, r0->npoints, r0->limit_a,
           r0->track == BL_TRACK_DIRECT ? "direct fastening" : "ballasted");
-  if (prov) bl_provenance_md(f, prov); /* for a calculation note (issue 24 item 5) */
+  if (prov) bl_provenance_md(f, prov); /* for a calculation note */
   fprintf(f, "## Verdict\n\n| solver | envelope max a [m/s²] | governing train | at v [m/s] | [km/h] | limit "
              "[m/s²] | verdict |\n|---|---:|---|---:|---:|---:|---|\n");
   for (int s = 0; s < n; s++) {
@@ -396,7 +396,7 @@ int bl_write_check_report_traced(const char *dir, const char *model_name, const 
   }
   fprintf(f, "## Damping, frequencies and filter\n\n");
   for (int s = 0; s < n; s++) md_damping(f, r[s]);
-  bl_check_en_report(f, r, n); /* issue 21: one section per EN 1991-2 step */
+  bl_check_en_report(f, r, n); /* one section per EN 1991-2 step (check_en.h) */
   fprintf(f, "## Files\n\n");
   if (no_dir) fprintf(f, "None: the report went to standard output (--out DIR writes the CSV files and plots).\n");
   for (int s = 0; s < n && !no_dir; s++)

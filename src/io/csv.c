@@ -1,7 +1,7 @@
 /* csv.c - history and spectrum CSV files (columns: share/doc/output-formats.md).
  * One header row with units; a column that belongs to a point carries its x
  * in metres.  Values with 12 significant digits.  A non-finite value is an
- * error, never written (issue 3: no NaN in a result). */
+ * error, never written (no NaN in a result). */
 #include <math.h>
 #include <stdio.h>
 

@@ -335,7 +335,7 @@ static int run_gnuplot(const char *script, size_t slen, char *out, size_t outlen
   if (slen == 0) { close(fin); fin = -1; }
   int cancelled = 0;
   while (fin >= 0 || fout >= 0 || ferr >= 0) {
-    if (plot_cancel && *plot_cancel) { /* Ctrl-C: no waiting for a slow render (issue 25 item 24) */
+    if (plot_cancel && *plot_cancel) { /* Ctrl-C: no waiting for a slow render */
       kill(pid, SIGKILL);
       cancelled = 1;
       break;

@@ -1,7 +1,7 @@
 /* png_check.c - is a file a complete PNG?  gnuplot exits 0 when its write
  * fails (a full disk, a file size limit), leaving a truncated image; only a
  * file with the PNG signature at its start and the IEND chunk at its end is
- * put in place (issue 25 item 9).  PNG: ISO/IEC 15948:2004 (W3C PNG second
+ * put in place.  PNG: ISO/IEC 15948:2004 (W3C PNG second
  * edition), 5.2 signature, 11.2.5 IEND: length 0, type "IEND", CRC AE 42 60 82. */
 #include <fcntl.h>
 #include <string.h>

@@ -14,7 +14,7 @@
 #include "ballast/kx_rule.h"
 #include "api_check_en.h"
 #include "api_internal.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 static void setnum(lua_State *L, const char *k, double v) {
   if (isfinite(v)) lua_pushnumber(L, v);
@@ -113,7 +113,7 @@ static void push_result(lua_State *L, const bl_check_result *r, int cancelled) {
   lua_setfield(L, -2, "material_assumed");
   lua_pushstring(L, r->note);
   lua_setfield(L, -2, "note");
-  bl_api_check_en_push(L, r); /* issue 21 */
+  bl_api_check_en_push(L, r); /* the EN 1991-2 steps (api_check_en.c) */
 }
 
 /* The ladder's keys (as the JSON of --explain) into the result at the top. */
@@ -153,7 +153,7 @@ static void push_ladder(lua_State *L, const bl_check_ladder *l) {
 
 /* trains = {"a", "b"} as the list "a,b" (pushed, and returned).  Every
  * element is checked before the buffer is built: luaL_addchar needs the
- * buffer, not an element, on top of the stack (issue 25.8). */
+ * buffer, not an element, on top of the stack: no stack growth per element. */
 static const char *train_array(lua_State *L, int t) {
   lua_Integer n = 0;
   while (lua_rawgeti(L, t, n + 1) != LUA_TNIL) {
@@ -226,7 +226,7 @@ static int api_check(lua_State *L) {
     return luaL_argerror(L, 1, lua_pushfstring(L, "field 'line_speed': %f km/h is not allowed: 0 < line speed "
                                                   "<= %f km/h", o.line_speed_kmh, BL_CHECK_LINE_KMH_MAX));
   /* given: 0 < step <= 10 m/s (0 is not "the default"); the count is checked
-   * by bl_check_speeds (issue 25 item 3) */
+   * by bl_check_speeds */
   if (bl_api_opt_number(L, 1, 1, "speeds_step", &o.v_step) && !(o.v_step > 0 && o.v_step <= 10))
     return luaL_argerror(L, 1, lua_pushfstring(L, "field 'speeds_step': %f m/s is not allowed (0 < step <= 10 m/s)",
                                                o.v_step));
@@ -274,7 +274,7 @@ static int api_check(lua_State *L) {
   } else if (lua_type(L, -1) != LUA_TNIL) {
     return luaL_argerror(L, 1, "field 'seeds': {first, last} expected");
   }
-  /* 0 is the check's "not given" (95 %): a fractile of 0 is refused, not read as 95 (issue 25.20) */
+  /* 0 is the check's "not given" (95 %): a fractile of 0 is refused, not read as 95 */
   if (bl_api_opt_number(L, 1, 1, "fractile", &o.fractile_pct) && !(o.fractile_pct > 0 && o.fractile_pct <= 100))
     return luaL_argerror(L, 1, lua_pushfstring(L, "field 'fractile': %f %% is not allowed: 0 < P <= 100 %% "
                                                   "(leave it out for 95 %%)", o.fractile_pct));
@@ -312,7 +312,7 @@ static int api_check(lua_State *L) {
   bl_api_opt_string(L, 1, 1, "json", &json);
   bl_api_opt_string(L, 1, 1, "out", &out);
   /* trains: a comma list or an array of names; an empty one is refused, not
-   * read as the ten HSLM-A trains that leaving it out means (issue 25.20) */
+   * read as the ten HSLM-A trains that leaving it out means */
   const char *list = NULL;
   ty = lua_getfield(L, 1, "trains");
   if (ty == LUA_TSTRING) {

@@ -1,4 +1,4 @@
-/* api_check_en.h - the EN 1991-2 steps of issue 21 in ballast.check{}:
+/* api_check_en.h - the EN 1991-2 steps (check_en.h) in ballast.check{}:
  * the fields edition, mass_bounds, refine and the result keys edition,
  * refined, factors, precheck, mass_bounds (share/doc/lua-api.md). */
 #ifndef BALLAST_API_CHECK_EN_H

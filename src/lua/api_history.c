@@ -206,7 +206,7 @@ static int api_history_run(lua_State *L) {
     bl_solver_free(s);
   }
   if (rc == BL_ECANCEL && !*bl_api_cancel_flag() && ah->h.nt == 0) {
-    /* no Ctrl-C: the recorder could not allocate the history (issue 15.9) */
+    /* no Ctrl-C: the recorder could not allocate the history: out of memory, not interrupted */
     return luaL_error(L, "history at v = %f m/s: out of memory for %d points over %d time steps",
                       speed, ah->h.npoints, (int)(ah->ri.nsteps > 2147483647 ? 2147483647 : ah->ri.nsteps));
   } else if (rc == BL_ECANCEL) {

@@ -166,7 +166,7 @@ static int model_set(lua_State *L) {
   } else if (t == LUA_TSTRING) {
     size_t len = 0;
     const char *v = lua_tolstring(L, 3, &len);
-    if (strlen(v) != len) /* issue 25.17: refused, not cut at the NUL */
+    if (strlen(v) != len) /* a string with a NUL byte is refused, not cut there */
       return luaL_argerror(L, 3, lua_pushfstring(L, "'%s': the text contains a NUL byte (\\0) at position %d of %d; "
                                                     "NUL bytes are not allowed", path, (int)strlen(v) + 1, (int)len));
     rc = bl_param_set_string(&um->m, path, v, &err);

@@ -2,11 +2,11 @@
  * callable object evaluating a regression plugin (e.g. stollwitzer-kx,
  * eq. 47 with u0eq of eq. 48), and ballast.plugins(), what was found and
  * what failed to load.  Regressions run in the plugin registry's own state
- * (plugins_internal.h), so the script sees numbers, never the plugin's
+ * (plugins_api.h), so the script sees numbers, never the plugin's
  * internals. */
 #include <string.h>
 #include "ballast/params.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 #include "api_internal.h"
 
 #define MAX_REG_OPTS 32

@@ -1,5 +1,5 @@
 /* api_seeds.c - ballast.spectrum_seeds: Monte Carlo spectra over
- * irregularity realisations in Lua (issue 8), on bl_mc_run and
+ * irregularity realisations in Lua, on bl_mc_run and
  * bl_mc_compute_stats (include/ballast/montecarlo.h).  Under the MPI build
  * bl_mpi_mc_run distributes it over the ranks like `ballast spectrum --seeds`. */
 #include <stdint.h>

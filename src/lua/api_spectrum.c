@@ -171,7 +171,7 @@ static int spectrum_tostring(lua_State *L) {
 /* Speeds of option 'speeds': a range {vmin=, vmax=, step=}, or a list of
  * speeds; default the model's study range.  Three numbers {a, b, c} with
  * c <= b - a could be either (the old positional range: {60, 90, 20} was read
- * as 60, 80, issue 25 item 19) and are refused with both spellings; an
+ * as 60, 80) and are refused with both spellings; an
  * increasing list of three speeds never looks like that.  GC-owned, pushed. */
 double *bl_api_speed_list(lua_State *L, const bl_model *m, int opt, int arg, int *n) {
   double vmin = m->study.v_min, vmax = m->study.v_max, step = m->study.v_step;

@@ -98,7 +98,7 @@ static int safe_setmetatable(lua_State *L) {
 /* xpcall with a guarded message handler.  Lua calls the message handler
  * where the error is raised; the budget (or interrupt) error is raised in
  * the count hook, and Lua runs hooks with hooks off, so a handler such as
- * function(m) while true do end end would run for ever (issue 25.1).  Once
+ * function(m) while true do end end would run for ever.  Once
  * the state is stopped (the predicate, upvalue 2 of the guard, says so) the
  * guard returns the message without calling the script's handler; before
  * that the handler runs as usual, under the hook.  The pcallk continuation
@@ -144,7 +144,7 @@ void bl_lua_guard_xpcall(lua_State *L, lua_CFunction stopped) {
 /* os.setlocale that only answers queries.  The locale is the process's:
  * os.setlocale("") in a plugin or a study under a decimal-comma locale
  * would make every later CSV, JSON and model file use commas and refuse
- * "0.5" (issue 25.10).  A request to change it fails as os.setlocale
+ * "0.5" (every parser and writer expects the C numeric locale).  A request to change it fails as os.setlocale
  * documents a failure, with nil; os.setlocale() and os.setlocale(nil, cat)
  * still tell the current locale. */
 static int query_setlocale(lua_State *L) {

@@ -1,5 +1,5 @@
 /* model_deck.c - bridge.spans, bridge.joints and bridge.ends in model files
- * and Lua model tables (model_deck.h, issue 22).
+ * and Lua model tables (model_deck.h; multi-span decks: share/doc/model.md).
  *
  *   bridge = {
  *     spans  = { {L = 17.5, EI = 1.356e10, rhoA = 7830, zeta = 0.005}, {L = 17.5}, ... },

@@ -145,7 +145,7 @@ static entry *entry_add(entries *es, const char *path, int kind) {
 /* A key that is not a string, for messages: numbers and booleans as
  * written, anything else by its type.  No metamethod is called: this runs
  * outside any protected call, where a __tostring that fails, loops or
- * returns 60 MB would abort the process (issue 25.2). */
+ * returns 60 MB would abort the process: memory is capped. */
 static void key_text(lua_State *L, int idx, char *buf, size_t len) {
   int ty = lua_type(L, idx);
   if (ty == LUA_TNUMBER && lua_isinteger(L, idx))
@@ -283,7 +283,7 @@ static int set_leaf(lua_State *L, int t, const entry *e, bl_model *m, const char
                           "%s%s = %lld cannot be kept exactly (integers above 2^53 = 9007199254740992 are "
                           "rounded); allowed: %s",
                           loc, e->path, (long long)lua_tointeger(L, -1), allowed);
-      } else if (p->type == BL_P_INT && v != floor(v)) { /* no (long long) cast: 1e300 is UB (issue 25.18) */
+      } else if (p->type == BL_P_INT && v != floor(v)) { /* no (long long) cast: 1e300 is UB */
         rc = bl_error_set(err, BL_EINVAL, "%s%s = %.10g %s is not an integer; allowed: %s", loc,
                           e->path, v, unit, allowed);
       } else if ((rc = bl_param_set_number(m, e->path, v, &sub)) != BL_OK) {

@@ -73,7 +73,7 @@ static int check_keys(pctx *c, int idx, const char *const *allowed, const char *
 
 /* Physical ranges of plugin numbers, as the parameter table (params.c) has
  * for model parameters: a value outside is an error naming field, value,
- * unit and range, never a 300-digit deflection with exit 0 (issue 15.10). */
+ * unit and range, never a 300-digit deflection with exit 0. */
 static const struct { const char *key; double lo, hi; } RANGES[] = {
   {"mp", 0, 1e6}, {"ms", 0, 1e6}, {"ma", 0, 1e6},            /* kg */
   {"Ip", 0, 1e9}, {"Is", 0, 1e9},                            /* kg m^2 */
@@ -130,7 +130,7 @@ static int get_string(pctx *c, int idx, const char *key, int required, const cha
   }
   size_t sl = 0;
   const char *sv = lua_tolstring(L, -1, &sl);
-  if (strlen(sv) != sl) { /* refused, not cut at the NUL (issue 25.17) */
+  if (strlen(sv) != sl) { /* refused, not cut at the NUL */
     lua_pop(L, 1);
     return fail(c, key, 1, "%s: %s contains a NUL byte (\\0)", what, key);
   }

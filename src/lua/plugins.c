@@ -270,7 +270,7 @@ static void register_entry(bl_plugins *reg, const char *file, const bl_srcmap *m
  * raw, to depth 16) has a metatable, 2 when there are too many tables to
  * look at.  The plugin table is read outside any protected call: an __index
  * or __len that fails there would abort the process, one that loops would
- * hang it (issue 25.2, the same for plugins). */
+ * hang it (the same caps as for model files). */
 static int has_metatable(lua_State *L, int idx, int depth, long *left) {
   if (lua_type(L, idx) != LUA_TTABLE) return 0;
   if (lua_getmetatable(L, idx)) {

@@ -4,7 +4,7 @@
 #define BALLAST_PLUGINS_IMPL_H
 
 #include "lua_util.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 #define PLUGIN_MEM_LIMIT ((size_t)512 << 20) /* bytes for all plugins together */
 #define PLUGIN_LOAD_BUDGET 200000000LL       /* Lua instructions per plugin file */

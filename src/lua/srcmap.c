@@ -202,7 +202,7 @@ static int by_tail_cmp(const void *a, const void *b) {
 
 /* Records sorted by their chains read backwards: the chains that end in a
  * path are one contiguous run, found by binary search, so a file with 10^5
- * keys is checked in O(n log n) instead of O(n^2) (issue 15.7). */
+ * keys is checked in O(n log n) instead of O(n^2) (a model file of many keys loads in seconds). */
 static int build_index(bl_srcmap *m) {
   if (m->n == 0) return 0;
   m->by_tail = malloc((size_t)m->n * sizeof *m->by_tail);

@@ -1,4 +1,4 @@
-/* fe.h - internal: the independent finite-element reference solver (issue 5).
+/* fe.h - internal: the independent finite-element reference solver (share/doc/fe.md).
  *
  * Rail on -L0..Lb+L0 and bridge on 0..Lb as cubic-Hermite Euler-Bernoulli
  * elements on one set of x-nodes (nodes exactly at 0 and Lb), matrices from

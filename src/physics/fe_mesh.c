@@ -7,7 +7,7 @@
 #include "fe.h"
 
 /* Elements on a length len of at most h each; -1 when the count is beyond
- * 2e6 (checked as a double, before the conversion to int, issue 25 item 6). */
+ * 2e6 (checked as a double, before the conversion to int). */
 static long segment_count(double len, double h) {
   const double n = ceil(len / h - 1e-9);
   if (!(n <= 2e6)) return -1;

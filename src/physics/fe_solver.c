@@ -83,7 +83,7 @@ static int fe_prepare(bl_solver *s, bl_error *err) {
   for (size_t i = 0; i < (size_t)(kd + 1) * n; i++)
     p->L.a[i] = p->st.K.a[i] + p->a0 * p->st.M.a[i] + p->a1 * p->st.C.a[i];
   if (fe_band_cholesky(&p->L)) {
-    /* the message first: fe_destroy frees p (issue 25 item 7) */
+    /* the message first: fe_destroy frees p */
     bl_error_set(err, BL_ENUM, "FE: the effective matrix is not positive definite (dt = %g s)", p->dt);
     fe_destroy(s);
     return BL_ENUM;
@@ -595,7 +595,7 @@ int bl_fe_static(const bl_solver *s, double x, double F, int np, const double *x
   return BL_OK;
 }
 
-/* Largest stable speed (issue 25 item 5).  The moving axle masses enter the
+/* Largest stable speed (the speed_error op names it).  The moving axle masses enter the
  * step through the shape functions of the element under each axle, sampled
  * once per step at the new position (the contact kinematics of the header,
  * Newmark in acceleration form): the step of this time-varying, non-symmetric

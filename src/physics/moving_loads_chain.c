@@ -1,5 +1,5 @@
 /* moving_loads_chain.c - the moving-load model of moving_loads.h on a chain
- * of spans (issue 22): the chain's modes on rigid supports (chain.h) in
+ * of spans (share/doc/model.md "Multi-span decks"): the chain's modes on rigid supports (chain.h) in
  * place of the sines, each scaled so that its largest value at the output
  * points is 1 (modal mass 1 / c_n^2 for the mass-normalised shape divided
  * by c_n), modal loads tabulated over the train position on the whole

@@ -33,7 +33,7 @@ int bl_solver_check_model(const bl_model *m, bl_error *err) {
     if (rc) return rc;
   }
   /* derived scales that set array sizes (grids, segments, modes): refused
-   * before any of them is converted to an integer (issue 15.4) */
+   * before any of them is converted to an integer (a cast of a huge double is undefined) */
   double beta = bl_rail_beta(m);
   double decay = 2.0 * M_PI / beta;
   if (!(isfinite(decay) && decay <= BL_MAX_DECAY && decay >= BL_MIN_DECAY))
@@ -52,7 +52,9 @@ int bl_solver_check_model(const bl_model *m, bl_error *err) {
   return 0;
 }
 
-static int solver_new(const bl_model *m, bl_approach a, int need_train, bl_solver **out, bl_error *err) {
+/* check_model: refuse what bl_solver_check_model refuses first (every run);
+ * 0 for bl_solver_modes, whose matrices need no train and no run checks. */
+static int solver_new(const bl_model *m, bl_approach a, int check_model, bl_solver **out, bl_error *err) {
   *out = NULL;
   const bl_solver_ops *ops = ops_for(a);
   if (!ops) return bl_error_set(err, BL_EINVAL, "solver.approach = %d is not a known solver", (int)a);
@@ -62,11 +64,11 @@ static int solver_new(const bl_model *m, bl_approach a, int need_train, bl_solve
     return bl_error_set(err, BL_EINVAL,
                         "bridge.spans = %d spans (%s): the %s solver (and `ballast modes`) takes one span only so "
                         "far; the track coupling of a chain in Approach 1, Approach 2, the FE reference and the "
-                        "bridge-only time integration is not implemented (issue 22). A chain has its modes in "
+                        "bridge-only time integration is not implemented. A chain has its modes in "
                         "`ballast info` and the moving-load model; allowed here: a model without bridge.spans",
                         m->deck.n, lay, ops->name);
   }
-  if (need_train) {
+  if (check_model) {
     int rc = bl_solver_check_model(m, err);
     if (rc) return rc;
   }

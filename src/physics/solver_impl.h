@@ -43,7 +43,7 @@ void bl_run_times(const bl_solver *s, double v, double t_after, bl_run_info *inf
 /* Number of time steps ceil(t_end/dt), refused (BL_EINVAL, naming t_end, dt
  * and the count) outside [BL_MIN_STEPS, BL_MAX_STEPS] or when not finite, so
  * that a degenerate count never reaches an integer conversion or a run that
- * records nothing (issue 15.8). */
+ * records nothing. */
 #define BL_MIN_STEPS 2
 #define BL_MAX_STEPS 100000000L
 int bl_run_steps(double t_end, double dt, long *nsteps, bl_error *err);

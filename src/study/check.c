@@ -41,7 +41,7 @@ int bl_check_speeds(const bl_model *m, double line_kmh, double step, double **v,
                         "line speed %g km/h: 1.2 x line speed = %.4g m/s is below the lowest speed checked, "
                         "%g m/s (max of 40 m/s and study.v_min); the check needs a line speed of at least "
                         "%.4g km/h", line_kmh, hi, lo, lo * 3.6 / 1.2);
-  /* the count as a double first: a tiny step overflows a long (issue 25 item 3) */
+  /* the count as a double first: a tiny step overflows a long */
   const double kd = floor((hi - lo) / step + 1e-9) + 1;
   if (!(kd < 100000))
     return bl_error_set(err, BL_EINVAL,
@@ -337,7 +337,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
   if (bl_model_is_chain(m))
     return bl_error_set(err, BL_EINVAL, "check: bridge.spans gives a chain of %d spans; the EN 1991-2 check takes one "
                         "span so far (each span's damping, length and HSLM choice on a chain are not implemented, "
-                        "issue 22); allowed: a model without bridge.spans", m->deck.n);
+                        "see share/doc/model.md); allowed: a model without bridge.spans", m->deck.n);
   if (o->solver != BL_APPROACH_BRIDGE && o->solver != BL_APPROACH_1 && o->solver != BL_APPROACH_2)
     return bl_error_set(err, BL_EINVAL, "check solver %d: allowed bridge, 1 or 2", (int)o->solver);
   if (o->track != BL_TRACK_BALLASTED && o->track != BL_TRACK_DIRECT)

@@ -1,4 +1,4 @@
-/* check_refine.c - resonance refinement of the check (issue 21): around
+/* check_refine.c - resonance refinement of the check: around
  * each local maximum of max|a| and of max|w| over the speed grid of a train
  * (every one with refine = all; by default those within
  * BL_CHECK_REFINE_MAIN_FRACTION of the train's maximum of the quantity, the

@@ -157,7 +157,11 @@ static int modal_peaks(bl_peakrec *r, double cutoff) {
   return 0;
 }
 
-static int filtered_peak(bl_peakrec *r, double cutoff, bl_peak *out) {
+/* The peaks left when the stream ends: for point streams the filtered
+ * acceleration (row.af) at the cutoff; for modal streams every peak (w,
+ * wrel, a and af: modal_peaks).  -1 when out of memory. */
+static int finish_peaks(bl_peakrec *r, double cutoff) {
+  bl_peak *out = &r->row.af;
   memset(out, 0, sizeof *out);
   if (r->nb > 0) return modal_peaks(r, cutoff);
   bl_lowpass lp;
@@ -180,7 +184,7 @@ bl_recorder bl_peakrec_start(bl_peakrec *r, int np, const double *x, double L) {
   return rec;
 }
 
-int bl_peakrec_finish(bl_peakrec *r, double cutoff_Hz) { return filtered_peak(r, cutoff_Hz, &r->row.af); }
+int bl_peakrec_finish(bl_peakrec *r, double cutoff_Hz) { return finish_peaks(r, cutoff_Hz); }
 
 void bl_peakrec_free(bl_peakrec *r) { free(r->acc), free(r->phi), free(r->q), free(r->qdd); }
 

@@ -34,7 +34,7 @@ int bl_response_cutoff_find(const bl_model *m, double requested_Hz, double *cuto
   return 0;
 }
 
-double bl_spectrum_default_cutoff(const bl_model *m) {
+double bl_response_freq_limit(const bl_model *m) {
   double c;
   bl_response_cutoff_find(m, 0, &c, NULL);
   return c;
@@ -109,7 +109,7 @@ double bl_response_cutoff(const bl_model *m, double requested_Hz) {
 
 void bl_response_filter_name(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, char *buf, size_t len) {
   if (by_rule(m, requested_Hz) && rule == BL_CUTOFF_EN)
-    snprintf(buf, len, "filtered EN f_lim=%.1fHz", bl_spectrum_default_cutoff(m));
+    snprintf(buf, len, "filtered EN f_lim=%.1fHz", bl_response_freq_limit(m));
   else
     snprintf(buf, len, "filtered@%.1fHz", bl_response_cutoff_rule(m, requested_Hz, rule));
 }

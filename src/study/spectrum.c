@@ -31,7 +31,7 @@ int bl_speed_list(double vmin, double vmax, double step, double **out, int *n, b
                         "speed step %.17g m/s is larger than the range %.17g:%.17g m/s and would give only the "
                         "first speed; use a step <= %.17g m/s (or VMIN = VMAX for one speed)",
                         step, vmin, vmax, vmax - vmin);
-  /* the count as a double, checked before any conversion (issue 25 item 3) */
+  /* the count as a double, checked before any conversion */
   double cnt = floor((vmax - vmin) / step + 1e-9) + 1;
   if (!(cnt <= 100000))
     return bl_error_set(err, BL_EINVAL,

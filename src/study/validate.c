@@ -38,7 +38,7 @@ int bl_model_validate(const bl_model *m, bl_error *err, char *warn, size_t warn_
           "may influence the response",
           m->rail.L0, decay);
   /* the highest frequency the results resolve: the acceleration filter cutoff */
-  double fc = bl_spectrum_default_cutoff(m);
+  double fc = bl_response_freq_limit(m);
   if (m->solver.dt > 1.0 / (10.0 * fc))
     warnf(warn, warn_len,
           "solver.dt = %g s is coarse for the acceleration cutoff %.1f Hz: fewer than 10 steps per period "

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "ballast/output.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 #include "tui_actions.h"
 
 /* "approach2" -> "Approach 2", as the title bar and the CLI name solvers */

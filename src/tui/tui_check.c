@@ -1,4 +1,4 @@
-/* tui_check.c - the workbench's EN 1991-2 check (key C, issue 24 item 10):
+/* tui_check.c - the workbench's EN 1991-2 check (key C):
  * the check (check.h) of the current model as edited, with the solver of
  * the runs (bridge-only, Approach 1 or 2; the FE reference is no check
  * solver, the bridge-only model stands in and says so), the deck material

@@ -58,7 +58,7 @@ static void on_stop(int sig) {
     raise(sig);
   }
   g_signal = sig;
-  bl_lua_interrupt(1); /* a model file or plugin looping in Lua stops at once (issue 15.3) */
+  bl_lua_interrupt(1); /* a model file or plugin looping in Lua stops at once */
 }
 
 static void leave_curses(void) {
@@ -151,7 +151,7 @@ static void run_study(tui_app *a) {
 int bl_tui_main(const char *model) {
   setlocale(LC_ALL, "");
   /* the terminal's character set, but numbers always with a decimal point:
-   * every parser and writer expects the C numeric locale (issue 25.10) */
+   * every parser and writer expects the C numeric locale */
   setlocale(LC_NUMERIC, "C");
   /* main() gave this thread a C locale of its own: back to the global one,
    * which now has the terminal's character set (scripts cannot change it:

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "plugins_internal.h"
+#include "plugins_api.h"
 #include "tui_app.h"
 
 static const char DRIVER[] =

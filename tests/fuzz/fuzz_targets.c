@@ -10,7 +10,7 @@
 #include "ballast/model.h"
 #include "fuzz_targets.h"
 #include "lua_util.h"
-#include "plugins_internal.h"
+#include "plugins_api.h"
 
 #define FUZZ_BUDGET 2000000LL /* Lua instructions: keeps looping inputs fast */
 

@@ -1,5 +1,7 @@
-/* plugins_internal.h - the plugin registry seen from inside the Lua layer
- * (api.c, the TUI's study list).  A registry holds one lua_State in which
+/* plugins_api.h - the plugin registry's C interface, exported by the Lua
+ * layer (BALLAST_EXPORT_lua in cmake/layers.cmake) to the layers above it:
+ * the Lua module's plugin calls, the workbench's study list, the CLI's
+ * check, spectrum and provenance.  A registry holds one lua_State in which
  * every plugin file ran; the tables they returned stay referenced there so
  * that PSD functions, regressions and studies can be called later.
  *
@@ -7,8 +9,8 @@
  * time; bl_plugins_resolve and the calls below run Lua.  Solvers never see
  * the registry: a resolved model holds plain C data (train cars, a PSD
  * table), so Lua is never called inside the time loop. */
-#ifndef BALLAST_PLUGINS_INTERNAL_H
-#define BALLAST_PLUGINS_INTERNAL_H
+#ifndef BALLAST_PLUGINS_API_H
+#define BALLAST_PLUGINS_API_H
 
 #include <lua.h>
 #include "ballast/kx_rule.h"

@@ -1,4 +1,4 @@
-/* cmd_converge.c - `ballast converge MODEL --speed V` (issue 4): the peaks
+/* cmd_converge.c - `ballast converge MODEL --speed V`: the peaks
  * for Nr in {25, 50, 100, 200} (Approach 1) and for dt and dt/2, with the
  * relative change from the previous row, so a user sees when a model is
  * converged.  Each case is one crossing evaluated like a spectrum row. */
@@ -24,7 +24,7 @@ static const cli_cmd converge_cmd = {
     "Peaks of one crossing for Nr = 25, 50, 100, 200 rail modes (Approach 1) and for the time\n"
     "step dt and dt/2, with the relative change from the row before.",
     "Raw accelerations depend on how finely high frequencies are resolved; compare the\n"
-    "filtered ones (issue 3).  Rows that fail (e.g. a divergent integration) say why.",
+    "filtered ones.  Rows that fail (e.g. a divergent integration) say why.",
     converge_opts, 1, 1};
 
 typedef struct conv_case {
@@ -74,20 +74,19 @@ int bl_cmd_converge(int argc, char **argv) {
   cli_args a;
   int rc = cli_parse(&converge_cmd, argc, argv, &a);
   if (rc >= 0) return rc;
-  double cutoff = 0;
-  bl_cutoff_rule rule = BL_CUTOFF_EN;
-  int npoints = 0;
-  if ((rc = cli_positive(&a, "accel-cutoff", "Hz", &cutoff))) return rc;
-  if ((rc = cli_int(&a, "points", BL_POINTS_MIN, BL_POINTS_MAX, &npoints))) return rc;
-  bl_approach app = 0;
-  const char *as = cli_str(&a, "approach");
-  if (as && (rc = cli_parse_approach(as, &app))) return rc;
+  cli_run ro;
+  if ((rc = cli_run_options(&a, 1, &ro))) return rc;
+  double cutoff = ro.cutoff;
+  bl_cutoff_rule rule = ro.rule;
+  int npoints = ro.points;
+  bl_approach app = ro.app[0];
+  const int app_given = ro.napp;
   cli_model cm;
   if ((rc = cli_model_load(&a, a.pos[0], &cm))) {
     cli_model_free(&cm);
     return rc;
   }
-  if (!as) app = cm.m.solver.approach;
+  if (!app_given) app = cm.m.solver.approach;
   double v = cm.m.study.speed;
   if ((rc = cli_speed(&a, "speed", &v))) goto out;
   if (v > 500) {

@@ -117,7 +117,11 @@ static int api_load(lua_State *L) {
   bl_api_model *um = new_model(L);
   bl_error err;
   bl_error_clear(&err);
-  if (bl_model_load(bl_api_plugins(L), name, &um->m, &err)) {
+  /* load -> ready: ballast.load has no overrides; m:set marks a model for
+   * a new validation when it is used (bl_api_ready_model) */
+  int rc = bl_model_load(name, &um->m, &err);
+  if (!rc && (rc = bl_model_ready(bl_api_plugins(L), &um->m, NULL, 0, &err))) bl_model_locate_error(&um->m, &err);
+  if (rc) {
     bl_model_free(&um->m);
     return bl_api_raise(L, &err);
   }
@@ -162,7 +166,7 @@ static int model_set(lua_State *L) {
   } else if (t == LUA_TSTRING) {
     size_t len = 0;
     const char *v = lua_tolstring(L, 3, &len);
-    if (strlen(v) != len) /* issue 25.17: refused, not cut at the NUL */
+    if (strlen(v) != len) /* a string with a NUL byte is refused, not cut there */
       return luaL_argerror(L, 3, lua_pushfstring(L, "'%s': the text contains a NUL byte (\\0) at position %d of %d; "
                                                     "NUL bytes are not allowed", path, (int)strlen(v) + 1, (int)len));
     rc = bl_param_set_string(&um->m, path, v, &err);

@@ -35,7 +35,7 @@ set(BALLAST_OBJECTS_tui libballast_tui.a)
 set(BALLAST_OBJECTS_cli CMakeFiles/ballast.dir/src/cli)
 
 # include/ballast/NAME.h -> layer
-set(BALLAST_PUBLIC_data error params model train irregularity deck)
+set(BALLAST_PUBLIC_data error params model train irregularity deck solver_info)
 set(BALLAST_PUBLIC_physics soil bridge rail filter solver moving_loads chain)
 set(BALLAST_PUBLIC_study ballast spectrum montecarlo info response validate verify en1991 check kx_rule check_ladder
     en1991_factors en1991_hslmb en1991_precheck check_en en1991_lm71)

@@ -117,7 +117,7 @@ static void test_check_bridge_static(void **st) {
   loads_train(&t);
   bl_model m;
   model_with(&m, &t);
-  bl_check_opts o = {.line_speed_kmh = 200, .v_step = 5, .solver = BL_APPROACH_BRIDGE, .material = -1};
+  bl_check_opts o = {.line_speed_kmh = 200, .v_step = 5, .solver = BL_CHECK_EN_BEAM, .material = -1};
   bl_check_result r;
   bl_error e;
   if (bl_check_run(&m, &t, 1, &o, &r, &e)) fail_msg("%s", e.msg);

@@ -39,7 +39,7 @@ static void test_bound_masses(void **state) {
 }
 
 static void run(const bl_model *m, const bl_train *t, int off, bl_check_result *r) {
-  bl_check_opts o = {.line_speed_kmh = 300, .v_step = 2, .solver = BL_APPROACH_BRIDGE, .material = -1};
+  bl_check_opts o = {.line_speed_kmh = 300, .v_step = 2, .solver = BL_CHECK_EN_BEAM, .material = -1};
   o.en.mass_bounds_off = off;
   bl_error e;
   if (bl_check_run(m, t, 1, &o, r, &e)) fail_msg("%s", e.msg);

@@ -95,7 +95,7 @@ static void test_ladder(void **st) {
   assert_true(l.rungs[1].res.a_env >= l.rungs[0].res.a_env);
   bl_check_result r;
   bl_check_opts q = o;
-  q.solver = BL_APPROACH_BRIDGE; /* today's bridge-only check */
+  q.solver = BL_CHECK_EN_BEAM; /* today's bridge-only check */
   run(&m, t, 2, q, &r);
   same_result(&l.rungs[0].res, &r);
   assert_true(r.delta_zeta > 0);
@@ -127,7 +127,7 @@ static void test_ladder(void **st) {
                 l.rungs[0].res.a_env, l.rungs[1].res.a_env, l.rungs[2].res.a_env, l.rungs[3].res.a_env,
                 l.rungs[5].res.a_env, 100 * z, l.zeta_eq_evals[3]);
   assert_true(z > 0);
-  q = o, q.solver = BL_APPROACH_BRIDGE, q.delta_zeta = BL_CHECK_DZ_OFF, q.zeta = z;
+  q = o, q.solver = BL_CHECK_EN_BEAM, q.delta_zeta = BL_CHECK_DZ_OFF, q.zeta = z;
   run(&m, t, 2, q, &r);
   assert_true(fabs(r.a_env / l.rungs[3].res.a_env - 1) < 5e-3);
   assert_true(fabs(r.a_env - l.a_zeta_eq[3]) <= 1e-12 * r.a_env);
@@ -304,7 +304,7 @@ static void test_options(void **st) {
   bl_model m;
   paper_model(&m, &t);
   bl_check_opts o = base_opts();
-  o.solver = BL_APPROACH_BRIDGE;
+  o.solver = BL_CHECK_EN_BEAM;
   bl_check_result r;
   bl_error e;
   o.zeta = 0.3;

@@ -51,7 +51,7 @@ static void uniform(int N, double d, int points, bl_approach s, double line) {
   assert_int_equal(bl_en_hslmb_train(N, d, "uniform", &t, &e), 0);
   bl_model m;
   model_with_points(&m, &t, points);
-  m.solver.approach = s == BL_APPROACH_BRIDGE ? m.solver.approach : s;
+  m.solver.approach = s == BL_CHECK_EN_BEAM ? m.solver.approach : s;
   compare(&m, &t, s, line);
   bl_model_free(&m);
   bl_train_free(&t);
@@ -59,7 +59,7 @@ static void uniform(int N, double d, int points, bl_approach s, double line) {
 
 static void test_bridge_only(void **state) {
   (void)state;
-  uniform(20, 12.0, 21, BL_APPROACH_BRIDGE, 300); /* 40 .. 100 m/s */
+  uniform(20, 12.0, 21, BL_CHECK_EN_BEAM, 300); /* 40 .. 100 m/s */
 }
 
 static void test_approach2(void **state) {

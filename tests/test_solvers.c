@@ -20,6 +20,7 @@
 #include <string.h>
 #include <cmocka.h>
 #include "ballast/ballast.h"
+#include "ballast/check.h"
 #include "engine.h"
 #include "solver_impl.h"
 
@@ -518,12 +519,64 @@ static void test_modal_peaks(void **st) {
   bl_model_free(&m);
 }
 
+/* One record per solver (solver_info.h): every record has its operations
+ * (solver_new finds them and the solver names its record's key), its name
+ * and tag parse back to it through the one parser and through the parameter
+ * table (solver.approach, as --set does), and the check takes exactly the
+ * standard's beam and the solvers flagged BL_SOLVER_CHECK. */
+static void test_solver_records(void **st) {
+  (void)st;
+  bl_model m;
+  one_load(&m, 1e5);
+  bl_error e;
+  assert_true(bl_solver_count >= 4);
+  for (int i = 0; i < bl_solver_count; i++) {
+    const bl_solver_info *si = &bl_solver_infos[i];
+    assert_int_equal((int)si->approach, i + 1); /* consecutive from 1: the parameter table's order */
+    assert_string_equal(bl_solver_names[i], si->name);
+    assert_ptr_equal(bl_solver_info_of(si->approach), si);
+    assert_ptr_equal(bl_solver_info_find(si->name), si);
+    assert_ptr_equal(bl_solver_info_find(si->tag), si);
+    assert_ptr_equal(bl_solver_info_key(si->key), si);
+    bl_approach a = 0;
+    assert_int_equal(bl_approach_parse(si->tag, &a), 0);
+    assert_int_equal(a, si->approach);
+    assert_int_equal(bl_param_set_string(&m, "solver.approach", si->tag, &e), 0);
+    assert_int_equal(m.solver.approach, si->approach);
+    char buf[32];
+    assert_int_equal(bl_param_get_string(&m, "solver.approach", buf, sizeof buf, &e), 0);
+    assert_string_equal(buf, si->name);
+    bl_solver *s = NULL;
+    if (bl_solver_new_approach(&m, si->approach, &s, &e)) fail_msg("%s: %s", si->name, e.msg);
+    assert_string_equal(bl_solver_name(s), si->key);
+    bl_solver_free(s);
+    bl_approach c = 0;
+    assert_int_equal(bl_check_solver_parse(si->name, &c) == 0 && c == si->approach, (si->flags & BL_SOLVER_CHECK) != 0);
+  }
+  bl_approach a = BL_APPROACH_1;
+  assert_int_equal(bl_approach_parse("a3", &a), -1);
+  assert_int_equal(a, BL_APPROACH_1);
+  assert_null(bl_solver_info_of(BL_CHECK_EN_BEAM)); /* the check's beam is no solver */
+  assert_int_not_equal(bl_param_set_string(&m, "solver.approach", "approach1", &e), 0);
+  char names[96];
+  assert_string_equal(bl_solver_list_names(0, ", ", names, sizeof names), "1, 2, fe, bridge");
+  assert_string_equal(bl_check_solver_names(", ", names, sizeof names), "bridge, 1, 2");
+  assert_int_equal(bl_check_solver_parse("bridge", &a), 0);
+  assert_int_equal(a, BL_CHECK_EN_BEAM);
+  assert_string_equal(bl_check_solver_tag(BL_CHECK_EN_BEAM), "bridge");
+  assert_string_equal(bl_check_solver_tag(BL_APPROACH_2), "a2");
+  assert_int_equal(bl_check_solver_parse("fe", &a), -1);
+  assert_false(bl_check_solver_ok(BL_APPROACH_FE));
+  bl_model_free(&m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fryba),       cmocka_unit_test(test_quasistatic),   cmocka_unit_test(test_a1_a2),
       cmocka_unit_test(test_newmark_rk4_dt), cmocka_unit_test(test_nr_convergence), cmocka_unit_test(test_energy),
       cmocka_unit_test(test_convective),    cmocka_unit_test(test_stability_limit),
       cmocka_unit_test(test_no_forces), cmocka_unit_test(test_decoupled_cars), cmocka_unit_test(test_zero_flags),     cmocka_unit_test(test_modal_peaks),
+      cmocka_unit_test(test_solver_records),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

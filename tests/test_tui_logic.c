@@ -515,6 +515,14 @@ static void test_plot_series(void **state) {
   bl_model_free(&m);
 }
 
+/* The solver key cycles the what-if default (Approach 2), the other
+ * solvers in the records' order and the model's own (0), from the records. */
+static void test_solver_cycle(void **st) {
+  (void)st;
+  const int want[] = {BL_APPROACH_2, BL_APPROACH_1, BL_APPROACH_FE, BL_APPROACH_BRIDGE, 0, BL_APPROACH_2};
+  for (int k = 0; k + 1 < (int)(sizeof want / sizeof want[0]); k++) assert_int_equal(tui_next_solver(want[k]), want[k + 1]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fields_cover_table),  cmocka_unit_test(test_fields_navigation),
@@ -522,6 +530,7 @@ int main(void) {
       cmocka_unit_test(test_editor_refuses_in_place), cmocka_unit_test(test_editor_choices_and_defaults),
       cmocka_unit_test(test_editor_extra_check),  cmocka_unit_test(test_runs_labels_and_overlay),
       cmocka_unit_test(test_sweep_parse),         cmocka_unit_test(test_plot_series),
+      cmocka_unit_test(test_solver_cycle),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

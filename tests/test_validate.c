@@ -91,8 +91,43 @@ static void test_param_errors(void **st) {
   assert_true(m.ballast.kz == 104e6); /* nothing changed by the refused sets */
 }
 
+/* The solver's own warnings come from its warn operation: the FE reference
+ * says that it ignores rk4 (it steps with Newmark), the modal solvers take
+ * it without that line; Approach 1 warns near the RK4 stability limit
+ * (|s| dt > 2.5 on the highest rail mode). */
+static void test_solver_warnings(void **st) {
+  (void)st;
+  bl_model m;
+  char warn[4096];
+  bl_error e;
+  with_train(&m);
+  m.solver.integrator = BL_INTEG_RK4;
+  m.solver.approach = BL_APPROACH_FE;
+  assert_int_equal(bl_model_validate(&m, &e, warn, sizeof warn), 0);
+  assert_non_null(strstr(warn, "solver.integrator = rk4 is ignored by the FE reference"));
+  m.solver.integrator = BL_INTEG_NEWMARK;
+  assert_int_equal(bl_model_validate(&m, &e, warn, sizeof warn), 0);
+  assert_null(strstr(warn, "rk4"));
+  m.solver.integrator = BL_INTEG_RK4;
+  for (int i = 0; i < bl_solver_count; i++) {
+    if (bl_solver_infos[i].approach == BL_APPROACH_FE) continue;
+    m.solver.approach = bl_solver_infos[i].approach;
+    assert_int_equal(bl_model_validate(&m, &e, warn, sizeof warn), 0);
+    assert_null(strstr(warn, "is ignored"));
+  }
+  /* Approach 1, rk4: dt |s_Nr| well above 2.5 at dt = 1 ms with 100 rail modes */
+  m.solver.approach = BL_APPROACH_1;
+  m.solver.dt = 1e-3;
+  assert_int_equal(bl_model_validate(&m, &e, warn, sizeof warn), 0);
+  assert_non_null(strstr(warn, "with rk4 is near the stability limit of rail mode 100"));
+  m.solver.approach = BL_APPROACH_2; /* no rail modes: no such line */
+  assert_int_equal(bl_model_validate(&m, &e, warn, sizeof warn), 0);
+  assert_null(strstr(warn, "stability limit"));
+  bl_model_free(&m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {cmocka_unit_test(test_file_flatness), cmocka_unit_test(test_cross_checks),
-                                     cmocka_unit_test(test_param_errors)};
+                                     cmocka_unit_test(test_param_errors), cmocka_unit_test(test_solver_warnings)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -6,13 +6,14 @@
  * over trains with the governing train and speed, and the verdict against
  * the EN 1990 A2.4.4.2.1 deck acceleration limit.
  *
- * Two kinds of solver:
- *  - BL_APPROACH_BRIDGE: the standard's model, moving axle loads on the
+ * Two kinds of model (bl_check_opts.solver):
+ *  - BL_CHECK_EN_BEAM ("bridge"): the standard's model, moving axle loads on the
  *    simply supported bridge beam alone (moving_loads.h), damping of
  *    EN 1991-2 Table 6.6 for span and material plus the additional damping
  *    of eq. (6.13) for spans < 30 m, every mode up to the frequency limit
  *    max(30 Hz, 1.5 n0, n3) in full and no filter;
- *  - BL_APPROACH_1 / BL_APPROACH_2: the same trains on the full track-bridge
+ *  - a solver whose record allows the check (BL_SOLVER_CHECK, solver_info.h:
+ *    BL_APPROACH_1, BL_APPROACH_2): the same trains on the full track-bridge
  *    model of the paper (ballast kx, cx, cob, soil) with the model's own
  *    damping; the acceleration is low-pass filtered with a zero-phase
  *    4th-order Butterworth whose gain is 0.995 at the frequency limit
@@ -23,6 +24,7 @@
 #ifndef BALLAST_CHECK_H
 #define BALLAST_CHECK_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include "ballast/check_en.h"
 #include "ballast/error.h"
@@ -34,6 +36,25 @@
 #define BL_CHECK_PASS_GAIN 0.99      /* filter gain required up to the frequency limit */
 #define BL_CHECK_DESIGN_GAIN 0.995   /* gain the low-pass is designed for at the limit (margin for
                                       * a mode's spectral width) */
+
+/* The standard's own model of the check (bl_check_opts.solver), named
+ * "bridge": moving axle loads on the beam alone with the damping and the
+ * modes of EN 1991-2 (moving_loads.h).  It is no solver of solver_info.h (the
+ * spectrum's bridge-only solver, BL_APPROACH_BRIDGE, runs the model's own
+ * modes and damping); the value 0 of bl_approach is no solver's. */
+#define BL_CHECK_EN_BEAM ((bl_approach)0)
+#define BL_CHECK_EN_BEAM_NAME "bridge"
+/* The check's model of a name: "bridge" (BL_CHECK_EN_BEAM), or the name or
+ * tag of a solver whose record has BL_SOLVER_CHECK.  0, or -1 when none. */
+int bl_check_solver_parse(const char *name, bl_approach *out);
+/* "bridge, 1, 2": the names the check takes, separated by sep; returns buf. */
+const char *bl_check_solver_names(const char *sep, char *buf, size_t len);
+/* 1 when s is a model of the check (the EN beam or a check solver). */
+int bl_check_solver_ok(bl_approach s);
+/* "bridge-only (EN 1991-2)" or the solver's title ("Approach 1"). */
+const char *bl_check_solver_title(bl_approach s);
+/* The tag of a check model for file names: "bridge", or the solver's ("a1"). */
+const char *bl_check_solver_tag(bl_approach s);
 
 /* Additional damping of EN 1991-2 6.4.6.3.1(3), eq. (6.13) (bl_check_opts.delta_zeta). */
 typedef enum bl_check_dz {
@@ -49,7 +70,8 @@ struct bl_kx_rule;           /* kx_rule.h: a kx(w_b0) regression resolved into a
 typedef struct bl_check_opts {
   double line_speed_kmh;     /* maximum line speed [km/h], 0 < . <= BL_CHECK_LINE_KMH_MAX */
   double v_step;             /* speed step [m/s]; 0: 0.5 */
-  bl_approach solver;        /* BL_APPROACH_BRIDGE, BL_APPROACH_1 or BL_APPROACH_2 */
+  bl_approach solver;        /* BL_CHECK_EN_BEAM (0, the default) or a check solver
+                              * (bl_check_solver_ok: BL_APPROACH_1, BL_APPROACH_2) */
   int track;                 /* bl_track_kind (en1991.h): limit 3.5 (ballasted) or 5 m/s^2 (direct fastening) */
   int material;              /* bl_en_material (an option); < 0: the model's bridge.material, else
                               * steel (BL_EN_STEEL_COMPOSITE), noted as assumed */

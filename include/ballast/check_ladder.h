@@ -55,7 +55,7 @@ typedef struct bl_check_ladder {
 } bl_check_ladder;
 
 /* Run the ladder of model m for trains (as bl_check_run); o->solver names the
- * interaction rungs' solver (BL_APPROACH_BRIDGE: 2), o->vehicle dynamic adds
+ * interaction rungs' solver (BL_CHECK_EN_BEAM: 2), o->vehicle dynamic adds
  * rung 6, o->kx_rule rung 4; o->delta_zeta is not used (each rung names its
  * own); seeds are refused.  On cancel (BL_ECANCEL) or a failure the rungs
  * computed are kept. */

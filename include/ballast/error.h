@@ -5,6 +5,8 @@
 #ifndef BALLAST_ERROR_H
 #define BALLAST_ERROR_H
 
+#include <stddef.h>
+
 typedef enum {
   BL_OK = 0,
   BL_EINVAL = 1,    /* invalid parameter or argument (usage error, exit 2) */
@@ -28,5 +30,10 @@ void bl_error_clear(bl_error *err);
 /* Prefix an existing message with context ("while loading X: ..."). */
 void bl_error_prefix(bl_error *err, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+
+/* Append one warning line (a printf-style message and '\n') to the warnings
+ * in warn[0..len) (bl_model_validate's list); nothing when warn is NULL or
+ * the line does not fit. */
+void bl_warn_append(char *warn, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 #endif

@@ -9,16 +9,11 @@
 #include "ballast/train.h"
 #include "ballast/irregularity.h"
 #include "ballast/deck.h"
+#include "ballast/solver_info.h" /* bl_approach: one record per solver */
 
 typedef enum { BL_SUPPORT_RIGID = 0, BL_SUPPORT_SOIL = 1 } bl_support;
 typedef enum { BL_SOIL_WOLF = 0, BL_SOIL_DIRECT = 1 } bl_soil_model;
 typedef enum { BL_IRR_NONE = 0, BL_IRR_PSD = 1, BL_IRR_FILE = 2 } bl_irr_kind;
-typedef enum {
-  BL_APPROACH_1 = 1,       /* modal rail + CMS (paper Sect. 3.3, 4.1) */
-  BL_APPROACH_2 = 2,       /* Rayleigh-Ritz rail (Sect. 3.2.2, 3.4, 4.2) */
-  BL_APPROACH_FE = 3,      /* independent finite-element reference */
-  BL_APPROACH_BRIDGE = 4   /* classical: moving loads on the bridge beam alone */
-} bl_approach;
 typedef enum { BL_VEHICLE_DYNAMIC = 0, BL_VEHICLE_LOADS = 1 } bl_vehicle;
 typedef enum { BL_INTEG_DEFAULT = 0, BL_INTEG_NEWMARK = 1, BL_INTEG_RK4 = 2 } bl_integrator;
 
@@ -82,14 +77,6 @@ typedef struct bl_model {
  * a result of zeros (issue 25 item 4), so at least one interior point. */
 #define BL_POINTS_MIN 3
 #define BL_POINTS_MAX 10001
-
-/* Approach names (model files, --set, CLI, Lua): "1" or "a1", "2" or "a2",
- * "fe", "bridge".  parse: 0, or -1 when unknown.  name: the value of
- * solver.approach ("1"); tag: the suffix of per-approach files ("a1"). */
-#define BL_APPROACH_NAMES "1, 2, fe, bridge"
-int bl_approach_parse(const char *name, bl_approach *out);
-const char *bl_approach_name(bl_approach a);
-const char *bl_approach_tag(bl_approach a);
 
 /* Defaults: the paper-verification case (Sect. 5.1) without a train. */
 void bl_model_defaults(bl_model *m);

@@ -59,6 +59,10 @@ typedef struct bl_run_info {
  * supports, and the derived scales that set array sizes (rail decay length
  * 2 pi/beta, eq. 35; first bending frequency, eq. 46). */
 int bl_solver_check_model(const bl_model *m, bl_error *err);
+/* The warnings of the solver named by m->solver.approach about m (its
+ * optional warn operation: suspicious but legal values, one line each,
+ * appended to warn with bl_warn_append); none for an unknown solver. */
+void bl_solver_warn(const bl_model *m, char *warn, size_t len);
 /* Prepare the solver named by m->solver.approach.  The model must be valid
  * and its train resolved; it is copied. */
 int bl_solver_new(const bl_model *m, bl_solver **out, bl_error *err);
@@ -71,6 +75,7 @@ int bl_solver_new_approach(const bl_model *m, bl_approach a, bl_solver **out, bl
 int bl_solver_reseed(const bl_solver *base, uint64_t seed, bl_solver **out, bl_error *err);
 int bl_solver_run(const bl_solver *s, double speed_mps, const bl_run_opts *opt,
                   const bl_recorder *rec, bl_run_info *info, bl_error *err);
+/* The key of the solver's record ("approach2", solver_info.h). */
 const char *bl_solver_name(const bl_solver *s);
 const bl_model *bl_solver_model(const bl_solver *s);
 void bl_solver_free(bl_solver *s);

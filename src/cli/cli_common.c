@@ -549,17 +549,9 @@ int cli_speeds(const cli_args *a, const bl_model *m, cli_unit u, double **speeds
 
 int cli_parse_approach(const char *s, bl_approach *out) {
   if (bl_approach_parse(s, out) == 0) return 0;
-  return cli_usage("--approach: '%s' is not an approach (allowed: " BL_APPROACH_NAMES ")", s);
-}
-
-const char *cli_approach_name(bl_approach a) {
-  switch (a) {
-    case BL_APPROACH_1: return "Approach 1";
-    case BL_APPROACH_2: return "Approach 2";
-    case BL_APPROACH_FE: return "FE reference";
-    case BL_APPROACH_BRIDGE: return "bridge only";
-  }
-  return "?";
+  char names[128];
+  return cli_usage("--approach: '%s' is not an approach (allowed: %s)", s,
+                   bl_solver_list_names(0, ", ", names, sizeof names));
 }
 
 int cli_parse_points(const char *s, double L, double **x, int *n) {

@@ -120,9 +120,9 @@ int cli_speed(const cli_args *a, const char *opt, double *v_ms);
 int cli_speed_step(const cli_args *a, const char *opt, double hi_ms, double *v_ms);
 /* "69.4444 m/s (250.0 km/h)", or with kmh "250.0 km/h (69.4444 m/s)". */
 void cli_speed_text(char *buf, size_t len, double v_ms, int kmh);
-/* "1", "2", "fe", "bridge" (also "a1", "a2"). */
+/* A solver's name or tag (bl_approach_parse); a usage error naming the
+ * solver records' names otherwise. */
 int cli_parse_approach(const char *s, bl_approach *out);
-const char *cli_approach_name(bl_approach a);
 /* Comma-separated points on the bridge, each in [0, L]. */
 int cli_parse_points(const char *s, double L, double **x, int *n);
 /* "A:B": first and last irregularity seed (at least 2, at most BL_MC_MAX_SEEDS). */

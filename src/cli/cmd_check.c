@@ -87,29 +87,28 @@ static const cli_cmd check_cmd = {
     "(the verdict is output); Ctrl-C keeps what was computed (exit 130).",
     check_opts, 1, 1};
 
-#define MAXSOLVERS 3
+#define MAXSOLVERS 16 /* array bound: the EN beam and each check solver at most once */
 
 static int parse_solvers(const char *s, bl_approach *app, int *n) {
   *n = 0;
   if (!s) {
-    app[(*n)++] = BL_APPROACH_BRIDGE;
+    app[(*n)++] = BL_CHECK_EN_BEAM;
     return 0;
   }
-  char buf[64];
-  if (strlen(s) >= sizeof buf) return cli_usage("--solver: '%s' is too long (allowed: bridge, 1, 2)", s);
+  char buf[64], names[96];
+  bl_check_solver_names(", ", names, sizeof names);
+  if (strlen(s) >= sizeof buf) return cli_usage("--solver: '%s' is too long (allowed: %s)", s, names);
   snprintf(buf, sizeof buf, "%s", s);
   for (char *save = NULL, *p = buf, *tok; (tok = strtok_r(p, ",", &save)); p = NULL) {
     bl_approach a;
-    if (!strcmp(tok, "bridge")) a = BL_APPROACH_BRIDGE;
-    else if (!strcmp(tok, "1") || !strcmp(tok, "a1")) a = BL_APPROACH_1;
-    else if (!strcmp(tok, "2") || !strcmp(tok, "a2")) a = BL_APPROACH_2;
-    else return cli_usage("--solver: '%s' is not a check solver (allowed: bridge, 1, 2 or a comma list)", tok);
+    if (bl_check_solver_parse(tok, &a))
+      return cli_usage("--solver: '%s' is not a check solver (allowed: %s or a comma list)", tok, names);
     for (int i = 0; i < *n; i++)
       if (app[i] == a) return cli_usage("--solver: '%s' given twice", tok);
     if (*n == MAXSOLVERS) return cli_usage("--solver: at most %d solvers", MAXSOLVERS);
     app[(*n)++] = a;
   }
-  if (*n == 0) return cli_usage("--solver: empty list (allowed: bridge, 1, 2)");
+  if (*n == 0) return cli_usage("--solver: empty list (allowed: %s)", names);
   return 0;
 }
 
@@ -127,7 +126,7 @@ static void print_result(FILE *f, const char *model, const bl_check_result *r) {
          r->nspeeds, r->npoints);
   char mat[160];
   bl_check_material_text(r, mat, sizeof mat);
-  if (r->solver == BL_APPROACH_BRIDGE)
+  if (r->solver == BL_CHECK_EN_BEAM)
     fprintf(f, "# damping %.4f %% (EN 1991-2 Table 6.6, %s%s) + delta zeta %.4f %% (eq. 6.13); %d modes up to "
            "%.2f Hz (max(30 Hz, 1.5 n0, n3), n0 = %.3f Hz), no filter\n",
            100 * r->zeta_bridge, mat, r->material_default ? "; --material or --set bridge.material=..." : "",
@@ -250,14 +249,14 @@ int bl_cmd_check(int argc, char **argv) {
   const char *kxr = cli_str(&a, "kx-rule");
   if (explain) {
     int ni = 0;
-    for (int i = 0; i < napp; i++) ni += app[i] != BL_APPROACH_BRIDGE;
+    for (int i = 0; i < napp; i++) ni += app[i] != BL_CHECK_EN_BEAM;
     if (ni > 1) return cli_usage("--explain: --solver names %d interaction solvers; the ladder takes one (1 or 2)", ni);
     if (o.nseeds) return cli_usage("--explain: not with --seeds (the ladder runs the smooth track)");
     if (dz) return cli_usage("--explain: each rung sets its own delta zeta; --delta-zeta %s is not allowed with it", dz);
   }
   if (kxr && !explain)
     for (int i = 0; i < napp; i++)
-      if (app[i] == BL_APPROACH_BRIDGE)
+      if (app[i] == BL_CHECK_EN_BEAM)
         return cli_usage("--kx-rule %s: the bridge-only solver has no ballast (use --solver 1 or 2, or --explain)",
                          kxr);
 
@@ -324,7 +323,7 @@ int bl_cmd_check(int argc, char **argv) {
     if (json) jsons[0] = strdup(json);
     bl_approach si = BL_APPROACH_2;
     for (int i = 0; i < napp; i++)
-      if (app[i] != BL_APPROACH_BRIDGE) si = app[i];
+      if (app[i] != BL_CHECK_EN_BEAM) si = app[i];
     o.solver = si;
     if (json && (rc = cli_check_outputs((const char *const *)jsons, 1))) goto out;
   } else if (json && (rc = cli_check_outputs((const char *const *)jsons, napp))) goto out;
@@ -358,7 +357,7 @@ int bl_cmd_check(int argc, char **argv) {
     o.solver = app[i];
     cli_progress pr;
     char what[64];
-    snprintf(what, sizeof what, "check (%s)", app[i] == BL_APPROACH_BRIDGE ? "bridge-only" : cli_approach_name(app[i]));
+    snprintf(what, sizeof what, "check (%s)", app[i] == BL_CHECK_EN_BEAM ? "bridge-only" : bl_approach_title(app[i]));
     cli_progress_init(&pr, what);
     o.progress = cli_progress_cb, o.progress_ctx = &pr;
     int r = bl_check_run(&cm.m, trains, ntrains, &o, &res[i], &err);
@@ -383,9 +382,9 @@ int bl_cmd_check(int argc, char **argv) {
   }
   int ib = -1;
   for (int i = 0; i < nres; i++)
-    if (res[i].solver == BL_APPROACH_BRIDGE && ib < 0) ib = i;
+    if (res[i].solver == BL_CHECK_EN_BEAM && ib < 0) ib = i;
   for (int i = 0; ib >= 0 && i < nres; i++) /* every interaction solver against the bridge-only model */
-    if (res[i].solver != BL_APPROACH_BRIDGE) {
+    if (res[i].solver != BL_CHECK_EN_BEAM) {
       fputc('\n', tf);
       print_relief(tf, &res[ib], &res[i]);
     }

@@ -122,7 +122,7 @@ int bl_cmd_converge(int argc, char **argv) {
   nc++;
 
   printf("Convergence of %s, %s, v = %g m/s, %d points, filter %.1f Hz\n", cm.name,
-         cli_approach_name(app), v, npoints > 0 ? npoints : cm.m.study.points, cutoff);
+         bl_approach_title(app), v, npoints > 0 ? npoints : cm.m.study.points, cutoff);
   if (app != BL_APPROACH_1) printf("(Nr is used by Approach 1 only: --approach 1 for the Nr rows)\n");
   printf("%-18s %13s %9s %15s %9s %15s %9s %8s\n", "case", "max|w_b| [mm]", "change",
          "max|a_b| [m/s2]", "change", "filtered", "change", "wall [s]");

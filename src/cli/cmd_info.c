@@ -251,7 +251,7 @@ static void print_text(const cli_model *cm, const bl_info *in, const warnlist *w
            "(gain 0.995 at f_lim, as `ballast check`; --cutoff paper: %.2f Hz)\n",
            in->cutoff_Hz, bl_response_cutoff(m, 0), in->cutoff_Hz);
   printf("Solver    %s, Nb = %d, Nr = %d, dt = %g s\n",
-         cli_approach_name(m->solver.approach), m->solver.Nb, m->solver.Nr, m->solver.dt);
+         bl_approach_title(m->solver.approach), m->solver.Nb, m->solver.Nr, m->solver.dt);
   if (w->n == 0) printf("Warnings  none\n");
   for (int i = 0; i < w->n; i++) printf("%s%.*s\n", i ? "          " : "Warnings  ", w->len[i], w->s[i]);
 }

@@ -358,7 +358,7 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
   }
   if (csv && !out_status && bl_write_seeds_stats_csv(csv, &r, st, complete, &err) != 0) out_status = cli_fail(&err);
   if (per && bl_write_seeds_per_seed_csv(per, &r, seeds, &err) != 0) out_status = cli_fail(&err);
-  const char *solver = cli_approach_name(cm.m.solver.approach);
+  const char *solver = bl_approach_title(cm.m.solver.approach);
   if (!csv && !per && !png && !dumb && !out_status) print_table(&r, st, complete, solver, unit.kmh);
   if ((png || dumb) && !out_status) {
     static const char *const qname[3] = {"displacement", "filtered acceleration",

@@ -280,9 +280,10 @@ int bl_cmd_spectrum(int argc, char **argv) {
   }
   if (kxr) {
     for (int i = 0; i < napp; i++)
-      if (app[i] != BL_APPROACH_1 && app[i] != BL_APPROACH_2) {
-        rc = cli_usage("--kx-rule %s: approach %s has no ballast kx (allowed with 1 and 2)", kxr,
-                       cli_approach_name(app[i]));
+      if (!(bl_solver_info_of(app[i])->flags & BL_SOLVER_BALLAST)) {
+        char names[64];
+        rc = cli_usage("--kx-rule %s: approach %s has no ballast kx (allowed with %s)", kxr, bl_approach_title(app[i]),
+                       bl_solver_list_names(BL_SOLVER_BALLAST, " and ", names, sizeof names));
         goto out;
       }
     if (bl_plugins_kx_rule(cm.plugins, kxr, &cm.m, &rule, &err)) {
@@ -324,7 +325,7 @@ int bl_cmd_spectrum(int argc, char **argv) {
     }
     njob = vs.n;
   } else {
-    for (int i = 0; i < napp; i++) snprintf(labels[i], sizeof labels[i], "%s", cli_approach_name(app[i]));
+    for (int i = 0; i < napp; i++) snprintf(labels[i], sizeof labels[i], "%s", bl_approach_title(app[i]));
     njob = napp;
   }
   for (int j = 0; j < njob; j++) {
@@ -364,7 +365,7 @@ int bl_cmd_spectrum(int argc, char **argv) {
       break;
     }
     char what[160];
-    snprintf(what, sizeof what, "spectrum (%s%s%.90s)", cli_approach_name(ai), vary ? ", " : "", vary ? labels[i] : "");
+    snprintf(what, sizeof what, "spectrum (%s%s%.90s)", bl_approach_title(ai), vary ? ", " : "", vary ? labels[i] : "");
     cli_progress pr;
     cli_progress_init(&pr, what);
     bl_spectrum_opts o = {.npoints = npoints, .cutoff_Hz = cutoff, .cutoff_rule = crule, .threads = threads,
@@ -419,7 +420,7 @@ int bl_cmd_spectrum(int argc, char **argv) {
   if (!csv && !json && !png && !dumb)
     for (int i = 0; i < nrun; i++) {
       char head[256];
-      snprintf(head, sizeof head, "%s%s%s", cli_approach_name(vary ? app[0] : app[i]), vary ? ", " : "",
+      snprintf(head, sizeof head, "%s%s%s", bl_approach_title(vary ? app[0] : app[i]), vary ? ", " : "",
                vary ? labels[i] : "");
       print_table(&sp[i], head, kmh);
     }
@@ -448,11 +449,11 @@ int bl_cmd_spectrum(int argc, char **argv) {
     static const char *const qname[3] = {"displacement", "acceleration", "relative displacement"};
     char title[640];
     if (vary)
-      snprintf(title, sizeof title, "%s: %s spectrum, %s, %s varied", cm.name, qname[q], cli_approach_name(app[0]),
+      snprintf(title, sizeof title, "%s: %s spectrum, %s, %s varied", cm.name, qname[q], bl_approach_title(app[0]),
                vs.p->path);
     else
       snprintf(title, sizeof title, "%s: %s spectrum%s%s", cm.name, qname[q], nrun == 1 ? ", " : "",
-               nrun == 1 ? cli_approach_name(app[0]) : "");
+               nrun == 1 ? bl_approach_title(app[0]) : "");
     cli_writeout_begin();
     int prc = cli_writeout_end(cli_plot_spectra(title, sps, labp, nrun, q, &res, png, dumb, kmh));
     if (prc && (!out_status || prc == CLI_INTERRUPTED)) out_status = prc;

@@ -272,7 +272,7 @@ int bl_cmd_verify(int argc, char **argv) {
   int failed = 0, broken = 0;
   for (int i = 0; i < njobs; i++)
     if (jobs[i].rc) {
-      fprintf(stderr, "ballast: verify: %s on %s: %s\n", cli_approach_name(jobs[i].a),
+      fprintf(stderr, "ballast: verify: %s on %s: %s\n", bl_approach_title(jobs[i].a),
               i < 3 * nc ? CASES[idx[i / 3]].id : "convergence", jobs[i].err.msg);
       failed = jobs[i].rc == BL_ECANCEL ? 130 : 1;
     }

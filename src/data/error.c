@@ -37,3 +37,15 @@ void bl_error_prefix(bl_error *err, const char *fmt, ...) {
   memcpy(err->msg + np, old, no);
   err->msg[np + no] = '\0';
 }
+
+void bl_warn_append(char *warn, size_t len, const char *fmt, ...) {
+  if (!warn || !len) return;
+  size_t n = strlen(warn);
+  if (n + 2 >= len) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(warn + n, len - n, fmt, ap);
+  va_end(ap);
+  n = strlen(warn);
+  if (n + 1 < len) warn[n] = '\n', warn[n + 1] = '\0';
+}

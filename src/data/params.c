@@ -16,13 +16,9 @@ static const char *const SUPPORTS[] = {"rigid", "soil", NULL};
 static const char *const MATERIAL[] = {"unknown", "steel", "prestressed", "reinforced", "composite", "filler", NULL};
 static const char *const SOILMODEL[] = {"wolf-cone", "direct", NULL};
 static const char *const IRRKIND[] = {"none", "psd", "file", NULL};
-/* The approach names of bl_approach_parse, _name and _tag (model files,
- * --set, Lua): the name (the value of solver.approach) and the tag ("a1":
- * accepted as well, and the suffix of per-approach output files).  Some
- * front ends still list the approaches again (the CLI's --approach, the
- * workbench, the check). */
-static const char *const APPROACH[] = {"1", "2", "fe", "bridge", NULL};
-static const char *const APPROACH_TAG[] = {"a1", "a2", "fe", "bridge", NULL};
+/* solver.approach: the names of the solver records (solver_info.h); a tag
+ * ("a1") is accepted as well */
+#define APPROACH bl_solver_names
 static const char *const VEHICLE[] = {"dynamic", "loads", NULL};
 static const char *const INTEG[] = {"default", "newmark", "rk4", NULL};
 
@@ -389,21 +385,4 @@ int bl_param_get_string(const bl_model *m, const char *path, char *buf, size_t l
 void bl_params_apply_defaults(bl_model *m) {
   for (const bl_param *p = PARAMS; p->path; p++)
     if (p->type != BL_P_STRING) store(m, p, p->def);
-}
-
-int bl_approach_parse(const char *name, bl_approach *out) {
-  for (int i = 0; name && APPROACH[i]; i++)
-    if (!strcmp(name, APPROACH[i]) || !strcmp(name, APPROACH_TAG[i])) {
-      *out = (bl_approach)(i + BL_APPROACH_1);
-      return 0;
-    }
-  return -1;
-}
-
-const char *bl_approach_name(bl_approach a) {
-  return a >= BL_APPROACH_1 && a <= BL_APPROACH_BRIDGE ? APPROACH[a - BL_APPROACH_1] : "?";
-}
-
-const char *bl_approach_tag(bl_approach a) {
-  return a >= BL_APPROACH_1 && a <= BL_APPROACH_BRIDGE ? APPROACH_TAG[a - BL_APPROACH_1] : "x";
 }

@@ -17,13 +17,7 @@
 #include "ballast/output.h"
 #include "ballast/plot.h"
 
-const char *bl_check_tag(const bl_check_result *r) {
-  switch (r->solver) {
-    case BL_APPROACH_1: return "a1";
-    case BL_APPROACH_2: return "a2";
-    default: return "bridge";
-  }
-}
+const char *bl_check_tag(const bl_check_result *r) { return bl_check_solver_tag(r->solver); }
 
 void bl_check_json_keys(bl_json *jp, const bl_check_result *r) {
   bl_json j = *jp;
@@ -163,7 +157,7 @@ static void md_damping(FILE *f, const bl_check_result *r) {
   fprintf(f, "### %s\n\n", lab);
   fprintf(f, "- frequencies: n0 = %.3f Hz, n3 = %.3f Hz; frequency limit max(30 Hz, 1.5 n0, n3) = %.2f Hz "
              "(EN 1990 A2.4.4.2.1(4)P, EN 1991-2 6.4.6.5)\n", r->n0_Hz, r->n3_Hz, r->f_lim_Hz);
-  if (r->solver == BL_APPROACH_BRIDGE) {
+  if (r->solver == BL_CHECK_EN_BEAM) {
     fprintf(f, "- model: moving axle loads on the simply supported bridge beam alone (rigid supports), "
                "modal superposition of the %d bending mode(s) with frequency <= %.2f Hz, each in full, "
                "no filter\n", r->nmodes, r->f_lim_Hz);
@@ -280,11 +274,11 @@ int bl_write_check_report_traced(const char *dir, const char *model_name, const 
   /* bridge-only vs interaction */
   int ib = -1, ii = -1;
   for (int s = 0; s < n; s++) {
-    if (r[s]->solver == BL_APPROACH_BRIDGE && ib < 0) ib = s;
-    if (r[s]->solver != BL_APPROACH_BRIDGE && ii < 0) ii = s;
+    if (r[s]->solver == BL_CHECK_EN_BEAM && ib < 0) ib = s;
+    if (r[s]->solver != BL_CHECK_EN_BEAM && ii < 0) ii = s;
   }
   for (int q = 0; ib >= 0 && q < n; q++) { /* every interaction solver against the bridge-only model */
-    if (r[q]->solver == BL_APPROACH_BRIDGE) continue;
+    if (r[q]->solver == BL_CHECK_EN_BEAM) continue;
     const bl_check_result *ri = r[q];
     fprintf(f, "## Bridge-only model vs track-bridge interaction (%s)\n\nThe relief is 1 - max a (%s) / max a "
                "(bridge-only): the share of the acceleration check that the ballast interaction takes away, "

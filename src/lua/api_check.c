@@ -95,7 +95,7 @@ static void push_result(lua_State *L, const bl_check_result *r, int cancelled) {
   setnum(L, "v_min", r->v_min);
   setnum(L, "f_lim", r->f_lim_Hz);
   setnum(L, "n0", r->n0_Hz);
-  if (r->solver == BL_APPROACH_BRIDGE) {
+  if (r->solver == BL_CHECK_EN_BEAM) {
     lua_pushinteger(L, r->nmodes);
     lua_setfield(L, -2, "nmodes");
   } else {
@@ -218,7 +218,7 @@ static int api_check(lua_State *L) {
   bl_check_opts o;
   memset(&o, 0, sizeof o);
   o.material = -1;
-  o.solver = BL_APPROACH_BRIDGE;
+  o.solver = BL_CHECK_EN_BEAM;
   o.vehicle = BL_VEHICLE_LOADS; /* the documented default, as the CLI (memset gave dynamic) */
   if (!bl_api_opt_number(L, 1, 1, "line_speed", &o.line_speed_kmh))
     return luaL_argerror(L, 1, "field 'line_speed': the maximum line speed in km/h is required");
@@ -232,10 +232,11 @@ static int api_check(lua_State *L) {
                                                o.v_step));
   if (lua_getfield(L, 1, "solver") != LUA_TNIL) {
     const char *s = lua_tostring(L, -1);
-    if (s && !strcmp(s, "bridge")) o.solver = BL_APPROACH_BRIDGE;
-    else if (s && (!strcmp(s, "1") || !strcmp(s, "a1"))) o.solver = BL_APPROACH_1;
-    else if (s && (!strcmp(s, "2") || !strcmp(s, "a2"))) o.solver = BL_APPROACH_2;
-    else return luaL_argerror(L, 1, "field 'solver': \"bridge\", 1 or 2 expected");
+    if (bl_check_solver_parse(s, &o.solver)) {
+      char names[96];
+      return luaL_argerror(L, 1, lua_pushfstring(L, "field 'solver': one of %s expected",
+                                                 bl_check_solver_names(", ", names, sizeof names)));
+    }
   }
   lua_pop(L, 1);
   const char *s = NULL;
@@ -349,7 +350,7 @@ static int api_check(lua_State *L) {
     kxr = m->ballast.kx_rule;
   }
   if (kxr) {
-    if (o.solver == BL_APPROACH_BRIDGE && !explain) {
+    if (o.solver == BL_CHECK_EN_BEAM && !explain) {
       bl_check_trains_free(trains, ntrains);
       return luaL_argerror(L, 1, "field 'kx_rule': the bridge-only solver has no ballast (solver 1 or 2, or explain)");
     }

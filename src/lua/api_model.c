@@ -251,8 +251,19 @@ bl_approach bl_api_to_approach(lua_State *L, int idx, int arg, const char *field
   }
   bl_approach a;
   if (bl_approach_parse(txt, &a) == 0) return a;
-  luaL_argerror(L, arg, lua_pushfstring(L, "field '%s': expected 1, 2, \"fe\" or \"bridge\", got %s",
-                                        field, luaL_tolstring(L, idx, NULL)));
+  /* 1, 2, "fe" or "bridge": the records' names as Lua values */
+  char names[160];
+  size_t n = 0;
+  names[0] = '\0';
+  for (int i = 0; i < bl_solver_count && n < sizeof names; i++) {
+    const char *nm = bl_solver_infos[i].name, *q = strspn(nm, "0123456789") == strlen(nm) ? "" : "\"";
+    int k = snprintf(names + n, sizeof names - n, "%s%s%s%s", i == 0 ? "" : i + 1 < bl_solver_count ? ", " : " or ", q,
+                     nm, q);
+    if (k < 0) break;
+    n += (size_t)k;
+  }
+  luaL_argerror(L, arg, lua_pushfstring(L, "field '%s': expected %s, got %s", field, names,
+                                        luaL_tolstring(L, idx, NULL)));
   return BL_APPROACH_1;
 }
 

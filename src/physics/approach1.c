@@ -189,5 +189,16 @@ static int a1_speed_error(const bl_solver *s, double v, bl_error *err) {
                       v, dt, v * dt, 4 * vmax * dt, vmax * dt / v);
 }
 
-const bl_solver_ops bl_approach1_ops = {"approach1", a1_prepare,   a1_run,        a1_destroy,
-                                        a1_structure, a1_max_speed, a1_speed_error};
+/* RK4's stability margin on the highest rail mode kept (|s| dt < 2.83 for
+ * the classical Runge-Kutta method on an undamped oscillator; warned from 2.5). */
+static void a1_warn(const bl_model *m, char *warn, size_t len) {
+  if (m->solver.integrator != BL_INTEG_RK4) return;
+  double wmax = cimag(bl_rail_mode_s(m, m->solver.Nr));
+  if (m->solver.dt * wmax > 2.5)
+    bl_warn_append(warn, len,
+                   "solver.dt = %g s with rk4 is near the stability limit of rail mode %d (%.0f Hz): dt*omega = %.2f",
+                   m->solver.dt, m->solver.Nr, wmax / (2 * M_PI), m->solver.dt * wmax);
+}
+
+const bl_solver_ops bl_approach1_ops = {BL_APPROACH_1, a1_prepare,   a1_run,         a1_destroy, a1_structure,
+                                        a1_max_speed,  a1_speed_error, a1_warn};

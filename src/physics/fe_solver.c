@@ -19,6 +19,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "ballast/rail.h"
 #include "fe.h"
 #include "solver_impl.h"
 
@@ -638,4 +639,20 @@ static int fe_speed_error(const bl_solver *s, double v, bl_error *err) {
                       v, p->dt, v * p->dt, h, vmax, 0.125 * h / v);
 }
 
-const bl_solver_ops bl_fe_ops = {"fe", fe_prepare, fe_run, fe_destroy, NULL, fe_max_speed, fe_speed_error};
+/* The mesh against the rail's bedding length and the shortest wavelength,
+ * and the integrator: the FE reference always steps with Newmark. */
+static void fe_warn(const bl_model *m, char *warn, size_t len) {
+  double beta = bl_rail_beta(m);
+  if (m->solver.fe_h * beta > 0.5)
+    bl_warn_append(warn, len, "solver.fe_h = %g m gives h*beta = %.2f > 0.5: the FE rail cannot resolve the bedding length",
+                   m->solver.fe_h, m->solver.fe_h * beta);
+  if (m->irregularity.kind == BL_IRR_PSD && m->irregularity.lambda_min < 8 * m->solver.fe_h)
+    bl_warn_append(warn, len, "irregularity.lambda_min = %g m is short for the FE mesh (fe_h = %g m)",
+                   m->irregularity.lambda_min, m->solver.fe_h);
+  if (m->solver.integrator == BL_INTEG_RK4)
+    bl_warn_append(warn, len, "solver.integrator = rk4 is ignored by the FE reference: it always steps with Newmark "
+                              "(average acceleration); rk4 applies to the modal solvers (1, 2, bridge)");
+}
+
+const bl_solver_ops bl_fe_ops = {BL_APPROACH_FE, fe_prepare, fe_run,   fe_destroy,
+                                 NULL,           fe_max_speed, fe_speed_error, fe_warn};

@@ -9,14 +9,18 @@
 #include "ballast/soil.h"
 #include "engine.h"
 
+/* Every solver's operations; each names its record (solver_info.h). */
+static const bl_solver_ops *const OPS[] = {&bl_approach1_ops, &bl_approach2_ops, &bl_fe_ops, &bl_bridge_ops};
+
 static const bl_solver_ops *ops_for(bl_approach a) {
-  switch (a) {
-  case BL_APPROACH_1: return &bl_approach1_ops;
-  case BL_APPROACH_2: return &bl_approach2_ops;
-  case BL_APPROACH_FE: return &bl_fe_ops;
-  case BL_APPROACH_BRIDGE: return &bl_bridge_ops;
-  default: return NULL;
-  }
+  for (size_t i = 0; i < sizeof OPS / sizeof OPS[0]; i++)
+    if (OPS[i]->approach == a) return OPS[i];
+  return NULL;
+}
+
+void bl_solver_warn(const bl_model *m, char *warn, size_t len) {
+  const bl_solver_ops *ops = ops_for(m->solver.approach);
+  if (ops && ops->warn) ops->warn(m, warn, len);
 }
 
 #define BL_MAX_DECAY 1e4 /* m */
@@ -64,7 +68,7 @@ static int solver_new(const bl_model *m, bl_approach a, int need_train, bl_solve
                         "far; the track coupling of a chain in Approach 1, Approach 2, the FE reference and the "
                         "bridge-only time integration is not implemented (issue 22). A chain has its modes in "
                         "`ballast info` and the moving-load model; allowed here: a model without bridge.spans",
-                        m->deck.n, lay, ops->name);
+                        m->deck.n, lay, bl_solver_info_of(a)->key);
   }
   if (need_train) {
     int rc = bl_solver_check_model(m, err);
@@ -140,7 +144,7 @@ fail:
   return rc;
 }
 
-const char *bl_solver_name(const bl_solver *s) { return s->ops->name; }
+const char *bl_solver_name(const bl_solver *s) { return bl_solver_info_of(s->ops->approach)->key; }
 const bl_model *bl_solver_model(const bl_solver *s) { return &s->model; }
 
 void bl_solver_free(bl_solver *s) {

@@ -12,7 +12,7 @@ struct bl_structure;
  * depends on the solver is answered here, never by testing which table a
  * solver has. */
 typedef struct bl_solver_ops {
-  const char *name;
+  bl_approach approach; /* its record (solver_info.h): name, tag, key, title, flags */
   /* Speed-independent set-up; store state in s->impl. */
   int (*prepare)(struct bl_solver *s, bl_error *err);
   /* One crossing; must not modify s (called concurrently). */
@@ -25,6 +25,9 @@ typedef struct bl_solver_ops {
   double (*max_speed)(const struct bl_solver *s);
   /* The error for a speed above max_speed (names the limit and the remedy). */
   int (*speed_error)(const struct bl_solver *s, double v, bl_error *err);
+  /* Optional: the warnings (suspicious but legal values) of a model this
+   * solver is to run, appended to warn (bl_warn_append); NULL: none. */
+  void (*warn)(const bl_model *m, char *warn, size_t len);
 } bl_solver_ops;
 
 struct bl_solver {

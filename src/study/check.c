@@ -338,8 +338,11 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
     return bl_error_set(err, BL_EINVAL, "check: bridge.spans gives a chain of %d spans; the EN 1991-2 check takes one "
                         "span so far (each span's damping, length and HSLM choice on a chain are not implemented, "
                         "issue 22); allowed: a model without bridge.spans", m->deck.n);
-  if (o->solver != BL_APPROACH_BRIDGE && o->solver != BL_APPROACH_1 && o->solver != BL_APPROACH_2)
-    return bl_error_set(err, BL_EINVAL, "check solver %d: allowed bridge, 1 or 2", (int)o->solver);
+  if (!bl_check_solver_ok(o->solver)) {
+    char names[96];
+    return bl_error_set(err, BL_EINVAL, "check solver %d: allowed %s", (int)o->solver,
+                        bl_check_solver_names(", ", names, sizeof names));
+  }
   if (o->track != BL_TRACK_BALLASTED && o->track != BL_TRACK_DIRECT)
     return bl_error_set(err, BL_EINVAL, "track kind %d: allowed ballasted or direct", o->track);
   if (o->material > BL_EN_REINFORCED_CONCRETE)
@@ -362,7 +365,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
   if (o->limit_a != 0 && !(o->limit_a > 0 && o->limit_a <= 100))
     return bl_error_set(err, BL_EINVAL, "deck acceleration limit %g m/s^2 is not allowed: 0 < limit <= 100 m/s^2",
                         o->limit_a);
-  if (o->kx_rule && o->solver == BL_APPROACH_BRIDGE)
+  if (o->kx_rule && o->solver == BL_CHECK_EN_BEAM)
     return bl_error_set(err, BL_EINVAL, "kx rule '%s': the bridge-only model has no ballast; use solver 1 or 2",
                         o->kx_rule->name);
   if (o->kx_rule && o->nseeds > 1)
@@ -376,7 +379,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
   for (int i = 0; i < ntrains; i++)
     any_dyn |= o->vehicle == BL_VEHICLE_DYNAMIC && train_is_dynamic(&trains[i]);
   if (o->nseeds > 1) {
-    if (o->solver == BL_APPROACH_BRIDGE)
+    if (o->solver == BL_CHECK_EN_BEAM)
       return bl_error_set(err, BL_EINVAL, "seeds: the bridge-only model has no track, so irregularity has no "
                           "effect; use solver 1 or 2 for an irregular track");
     if (!any_dyn)
@@ -393,10 +396,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
   int nv = 0, rc = bl_check_speeds(m, o->line_speed_kmh, o->v_step, &v, &nv, err);
   if (rc) return rc;
   r->solver = o->solver;
-  snprintf(r->solver_name, sizeof r->solver_name, "%s",
-           o->solver == BL_APPROACH_BRIDGE ? "bridge-only (EN 1991-2)"
-           : o->solver == BL_APPROACH_1    ? "Approach 1"
-                                           : "Approach 2");
+  snprintf(r->solver_name, sizeof r->solver_name, "%s", bl_check_solver_title(o->solver));
   r->track = o->track;
   /* the option, else the model's bridge.material, else steel, assumed */
   int mat = o->material;
@@ -430,7 +430,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
     bl_check_train *t = &r->trains[i];
     snprintf(t->name, sizeof t->name, "%s", trains[i].name);
     t->naxles = bl_train_axle_count(&trains[i]);
-    t->dynamic = o->solver != BL_APPROACH_BRIDGE && o->vehicle == BL_VEHICLE_DYNAMIC &&
+    t->dynamic = o->solver != BL_CHECK_EN_BEAM && o->vehicle == BL_VEHICLE_DYNAMIC &&
                  train_is_dynamic(&trains[i]);
     t->nspeeds = nv;
     t->rows = calloc((size_t)nv, sizeof *t->rows);
@@ -450,7 +450,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
   free(v);
 
   /* damping and frequency limit */
-  if (o->solver == BL_APPROACH_BRIDGE) {
+  if (o->solver == BL_CHECK_EN_BEAM) {
     /* the standard's simply supported beam: n0, n3 of eq. (46) */
     double L = m->bridge.L;
     r->n0_Hz = bl_bridge_f_rigid(L, m->bridge.EI, m->bridge.rhoA, 1);
@@ -473,7 +473,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
   if (o->zeta > 0) {
     char s[200];
     snprintf(s, sizeof s, "damping zeta = %.4g %% given (--zeta), instead of %s %.4g %%", 100 * o->zeta,
-             o->solver == BL_APPROACH_BRIDGE ? "EN 1991-2 Table 6.6," : "the model's bridge.zeta",
+             o->solver == BL_CHECK_EN_BEAM ? "EN 1991-2 Table 6.6," : "the model's bridge.zeta",
              100 * r->zeta_bridge);
     note_add(r, s);
     r->zeta_bridge = o->zeta, r->zeta_given = 1;
@@ -481,7 +481,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
   /* EN 1991-2 6.4.6.3.1(3): the additional damping stands in for the vehicle-bridge interaction that a
    * moving-force model leaves out; the vehicle models carry it themselves */
   int dz = o->delta_zeta == BL_CHECK_DZ_ON ||
-           (o->delta_zeta == BL_CHECK_DZ_AUTO && !(o->solver != BL_APPROACH_BRIDGE && o->vehicle == BL_VEHICLE_DYNAMIC));
+           (o->delta_zeta == BL_CHECK_DZ_AUTO && !(o->solver != BL_CHECK_EN_BEAM && o->vehicle == BL_VEHICLE_DYNAMIC));
   r->delta_zeta = 0;
   if (dz && (rc = bl_en_additional_damping(m->bridge.L, r->n0_Hz, &r->delta_zeta, err))) {
     bl_check_free(r);
@@ -514,7 +514,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
     bl_check_free(r);
     return rc;
   }
-  if (o->solver != BL_APPROACH_BRIDGE) {
+  if (o->solver != BL_CHECK_EN_BEAM) {
     double fs = 1.0 / m->solver.dt;
     if ((rc = bl_check_lowpass(r->f_lim_Hz, fs, &r->lp_fc_Hz, &r->lp_f3dB_Hz, err))) {
       bl_check_free(r);
@@ -540,7 +540,7 @@ int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, co
       rc = bl_error_set(err, BL_ECANCEL, "cancelled");
       break;
     }
-    if (o->solver == BL_APPROACH_BRIDGE) {
+    if (o->solver == BL_CHECK_EN_BEAM) {
       rc = run_bridge(m, &trains[i], o, r, t, &pg, err);
     } else {
       bl_model mt;

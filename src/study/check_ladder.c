@@ -47,7 +47,7 @@ static int copy_result(bl_check_result *d, const bl_check_result *s, bl_error *e
 static int envelope_at(const bl_model *m, const bl_train *trains, int ntrains, const bl_check_opts *o, double zeta,
                        double *a, int *evals, bl_error *err) {
   bl_check_opts q = *o;
-  q.solver = BL_APPROACH_BRIDGE, q.delta_zeta = BL_CHECK_DZ_OFF, q.zeta = zeta;
+  q.solver = BL_CHECK_EN_BEAM, q.delta_zeta = BL_CHECK_DZ_OFF, q.zeta = zeta;
   q.vehicle = BL_VEHICLE_LOADS, q.kx_rule = NULL, q.kx_start = NULL, q.nseeds = 0, q.seeds = NULL;
   q.progress = NULL, q.progress_ctx = NULL;
   bl_check_result r;
@@ -145,7 +145,7 @@ int bl_check_ladder_run(const bl_model *m, const bl_train *trains, int ntrains, 
   for (int k = 0; k < BL_LADDER_RUNGS; k++) l->zeta_eq[k] = l->a_zeta_eq[k] = NAN, l->rungs[k].reused = -1;
   if (o->nseeds > 1)
     return bl_error_set(err, BL_EINVAL, "ladder (explain): not with seeds; the ladder runs the smooth track");
-  l->solver = o->solver == BL_APPROACH_BRIDGE ? BL_APPROACH_2 : o->solver;
+  l->solver = o->solver == BL_CHECK_EN_BEAM ? BL_APPROACH_2 : o->solver;
   /* the structural damping of every rung: Table 6.6 (or the given zeta), and delta zeta */
   int rc = 0;
   if (o->zeta > 0) {
@@ -183,7 +183,7 @@ int bl_check_ladder_run(const bl_model *m, const bl_train *trains, int ntrains, 
     g->applies = (k != 4 || o->kx_rule) && (k != 6 || dyn);
     bl_check_opts q = base;
     q.delta_zeta = k == 0 || k == 5 ? BL_CHECK_DZ_ON : BL_CHECK_DZ_OFF;
-    if (k <= 1) q.solver = BL_APPROACH_BRIDGE, q.zeta = o->zeta;
+    if (k <= 1) q.solver = BL_CHECK_EN_BEAM, q.zeta = o->zeta;
     else q.solver = l->solver, q.zeta = zi;
     if (k == 2) g->zero_kx = 1;
     if (k == 4) q.kx_rule = o->kx_rule; /* rung 5 is rung 3 + delta zeta, also with a kx rule */

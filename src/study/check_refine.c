@@ -160,7 +160,7 @@ int bl_check_refine(const bl_model *m, const bl_train *trains, const bl_check_op
     bl_solver *s = NULL;
     bl_model mt;
     memset(&mt, 0, sizeof mt);
-    if (r->solver == BL_APPROACH_BRIDGE) {
+    if (r->solver == BL_CHECK_EN_BEAM) {
       rc = bl_ml_plan_new(m, &trains[i], r->f_lim_Hz, r->zeta_bridge + r->delta_zeta, r->npoints, &plan, err);
       ev.plan = plan;
     } else {

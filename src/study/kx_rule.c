@@ -81,9 +81,13 @@ int bl_spectrum_run_kx(const bl_model *m, bl_approach a, const bl_kx_rule *r, co
   memset(out, 0, sizeof *out);
   memset(k, 0, sizeof *k);
   if (!r || r->n < 2) return bl_error_set(err, BL_EINVAL, "kx rule: no table");
-  if (a != BL_APPROACH_1 && a != BL_APPROACH_2)
-    return bl_error_set(err, BL_EINVAL, "kx rule '%s': needs the track-bridge model (approach 1 or 2), not %s",
-                        r->name, bl_approach_name(a));
+  const bl_solver_info *si = bl_solver_info_of(a);
+  if (!si || !(si->flags & BL_SOLVER_BALLAST)) {
+    char names[64];
+    return bl_error_set(err, BL_EINVAL, "kx rule '%s': needs the track-bridge model (approach %s), not %s",
+                        r->name, bl_solver_list_names(BL_SOLVER_BALLAST, " or ", names, sizeof names),
+                        bl_approach_name(a));
+  }
   if (start && start->n != n) return bl_error_set(err, BL_EINVAL, "kx rule: start spectrum of %d speeds, not %d", start->n, n);
   bl_spectrum_opts oo = o ? *o : (bl_spectrum_opts){0};
   int rc = 0;

@@ -1,7 +1,8 @@
 /* validate.c - the whole-model check: the parameter checks of the data
  * layer and the solvers (bl_solver_check_model), and the warnings (suspicious but legal values)
  * that need the physics: the rail decay length, the step against the
- * acceleration cutoff, the RK4 stability margin, the FE mesh. */
+ * acceleration cutoff, imported profiles, and the solver's own (its warn
+ * operation: the RK4 stability margin, the FE mesh). */
 #include <complex.h>
 #include <math.h>
 #include <stdarg.h>
@@ -12,19 +13,6 @@
 #include "ballast/spectrum.h"
 #include "ballast/validate.h"
 
-static void warnf(char *warn, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static void warnf(char *warn, size_t len, const char *fmt, ...) {
-  if (!warn || !len) return;
-  size_t n = strlen(warn);
-  if (n + 2 >= len) return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(warn + n, len - n, fmt, ap);
-  va_end(ap);
-  n = strlen(warn);
-  if (n + 1 < len) warn[n] = '\n', warn[n + 1] = '\0';
-}
-
 int bl_model_validate(const bl_model *m, bl_error *err, char *warn, size_t warn_len) {
   if (warn && warn_len) warn[0] = '\0';
   int rc = bl_solver_check_model(m, err);
@@ -33,27 +21,18 @@ int bl_model_validate(const bl_model *m, bl_error *err, char *warn, size_t warn_
   double beta = bl_rail_beta(m);
   double decay = 2.0 * M_PI / beta;
   if (m->rail.L0 < decay)
-    warnf(warn, warn_len,
+    bl_warn_append(warn, warn_len,
           "rail.L0 = %g m is shorter than the rail's decay length 2 pi/beta = %.2f m: the artificial hinged ends "
           "may influence the response",
           m->rail.L0, decay);
   /* the highest frequency the results resolve: the acceleration filter cutoff */
   double fc = bl_spectrum_default_cutoff(m);
   if (m->solver.dt > 1.0 / (10.0 * fc))
-    warnf(warn, warn_len,
+    bl_warn_append(warn, warn_len,
           "solver.dt = %g s is coarse for the acceleration cutoff %.1f Hz: fewer than 10 steps per period "
           "(peaks may not be converged; check with `ballast converge`)",
           m->solver.dt, fc);
-  if (m->solver.approach == BL_APPROACH_1 && m->solver.integrator == BL_INTEG_RK4) {
-    double wmax = cimag(bl_rail_mode_s(m, m->solver.Nr));
-    if (m->solver.dt * wmax > 2.5)
-      warnf(warn, warn_len,
-            "solver.dt = %g s with rk4 is near the stability limit of rail mode %d (%.0f Hz): dt*omega = %.2f",
-            m->solver.dt, m->solver.Nr, wmax / (2 * M_PI), m->solver.dt * wmax);
-  }
-  if (m->solver.approach == BL_APPROACH_FE && m->solver.fe_h * beta > 0.5)
-    warnf(warn, warn_len, "solver.fe_h = %g m gives h*beta = %.2f > 0.5: the FE rail cannot resolve the bedding length",
-          m->solver.fe_h, m->solver.fe_h * beta);
+  bl_solver_warn(m, warn, warn_len); /* the solver's own: RK4 margin, FE mesh */
   if (m->irregularity.kind == BL_IRR_FILE && m->irregularity.file_n >= 2) {
     /* share/doc/model.md: imported profiles are used as given; one that is not flat
      * at A gives the axles a velocity jump at t = 0 */
@@ -69,20 +48,16 @@ int bl_model_validate(const bl_model *m, bl_error *err, char *warn, size_t warn_
       rA = r[i] + slope * (xa - x[i]);
     }
     if (fabs(rA) > 1e-6 || fabs(slope) > 1e-5)
-      warnf(warn, warn_len,
+      bl_warn_append(warn, warn_len,
             "irregularity.file = \"%s\" is not flat at A (x = %g m): r = %.3g m, r' = %.3g; the axles get a "
             "velocity jump at t = 0 (imported profiles are used as given)",
             m->irregularity.file, xa, rA, slope);
     if (x[0] > xa || x[n - 1] < xd)
-      warnf(warn, warn_len,
+      bl_warn_append(warn, warn_len,
             "irregularity.file = \"%s\" covers x = %g .. %g m, not the whole track %g .. %g m: outside the "
             "data r is held constant, so its slope jumps at the data ends",
             m->irregularity.file, x[0], x[n - 1], xa, xd);
   }
-  if (m->irregularity.kind == BL_IRR_PSD && m->solver.approach == BL_APPROACH_FE &&
-      m->irregularity.lambda_min < 8 * m->solver.fe_h)
-    warnf(warn, warn_len, "irregularity.lambda_min = %g m is short for the FE mesh (fe_h = %g m)",
-          m->irregularity.lambda_min, m->solver.fe_h);
   return 0;
 }
 

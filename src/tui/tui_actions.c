@@ -7,12 +7,11 @@
 #include "plugins_internal.h"
 #include "tui_actions.h"
 
-/* "approach2" -> "Approach 2", as the title bar and the CLI name solvers */
+/* "approach2" -> "Approach 2": a result's solver key as the title bar and
+ * the CLI name solvers (the records' titles, solver_info.h) */
 static void solver_text(const char *sv, char *out, size_t len) {
-  if (strncmp(sv, "approach", 8) == 0 && sv[8])
-    snprintf(out, len, "Approach %.8s", sv + 8);
-  else
-    snprintf(out, len, "%.32s", sv);
+  const bl_solver_info *si = bl_solver_info_key(sv);
+  snprintf(out, len, "%.32s", si ? si->title : sv);
 }
 
 /* ---- runs ----------------------------------------------------------------- */

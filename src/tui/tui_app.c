@@ -153,22 +153,31 @@ void tui_app_set_base(tui_app *a) {
   a->runs.origin = a->origin;
 }
 
-static const char *approach_text(int ap) {
-  switch (ap) {
-  case BL_APPROACH_1: return "Approach 1";
-  case BL_APPROACH_2: return "Approach 2";
-  case BL_APPROACH_FE: return "FE reference";
-  case BL_APPROACH_BRIDGE: return "bridge only";
-  default: return "?";
-  }
+/* position of ap in the cycle: 0 the default, 1 .. count-1 the others, count the model's own */
+static int solver_pos(int ap) {
+  if (ap == BL_APPROACH_2) return 0;
+  for (int i = 0, k = 1; i < bl_solver_count; i++)
+    if (bl_solver_infos[i].approach != BL_APPROACH_2) {
+      if ((int)bl_solver_infos[i].approach == ap) return k;
+      k++;
+    }
+  return bl_solver_count;
+}
+
+int tui_next_solver(int ap) {
+  int pos = (solver_pos(ap) + 1) % (bl_solver_count + 1);
+  if (pos == 0) return BL_APPROACH_2;
+  for (int i = 0, k = 1; i < bl_solver_count; i++)
+    if (bl_solver_infos[i].approach != BL_APPROACH_2 && k++ == pos) return (int)bl_solver_infos[i].approach;
+  return 0;
 }
 
 const char *tui_app_solver_text(const tui_app *a, char *buf, size_t len) {
   if (a->run_approach)
-    snprintf(buf, len, "%s%s", approach_text(a->run_approach),
+    snprintf(buf, len, "%s%s", bl_approach_title((bl_approach)a->run_approach),
              a->run_approach == BL_APPROACH_2 ? " (what-if default)" : "");
   else
-    snprintf(buf, len, "%s (solver.approach)", approach_text((int)a->model.solver.approach));
+    snprintf(buf, len, "%s (solver.approach)", bl_approach_title(a->model.solver.approach));
   return buf;
 }
 

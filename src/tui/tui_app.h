@@ -154,6 +154,10 @@ void tui_app_set_base(tui_app *a);
 void tui_app_model_changed(tui_app *a);
 /* Name of the solver the runs use ("Approach 2 (what-if default)"). */
 const char *tui_app_solver_text(const tui_app *a, char *buf, size_t len);
+/* The runs' solver after ap in the cycle of the solver key: the what-if
+ * default (Approach 2) first, then the other solvers in the records' order
+ * (solver_info.h), then 0 (the model's own solver.approach). */
+int tui_next_solver(int ap);
 /* Run the study chosen in the menu (study_to_run) with the current model;
  * output goes to the terminal. */
 int tui_app_run_study(tui_app *a, bl_error *err);

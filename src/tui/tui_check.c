@@ -27,10 +27,15 @@ void tui_run_check(tui_app *a) {
   tui_open_prompt(a, TUI_PROMPT_CHECK, title, def);
 }
 
-static bl_approach check_solver(const tui_app *a, int *fe) {
+/* The check's model for the runs' solver: that solver when the check runs it
+ * (BL_SOLVER_CHECK), else the standard's beam; *other: the runs' solver is
+ * neither (the FE reference: said in the panel). */
+static bl_approach check_solver(const tui_app *a, int *other) {
   bl_approach s = a->run_approach ? (bl_approach)a->run_approach : a->model.solver.approach;
-  *fe = s == BL_APPROACH_FE;
-  return *fe ? BL_APPROACH_BRIDGE : s;
+  const bl_solver_info *si = bl_solver_info_of(s);
+  int check = si && (si->flags & BL_SOLVER_CHECK);
+  *other = !check && s != BL_APPROACH_BRIDGE;
+  return check ? s : BL_CHECK_EN_BEAM;
 }
 
 void tui_check_prompt_done(tui_app *a, const char *text) {
@@ -51,7 +56,7 @@ void tui_check_prompt_done(tui_app *a, const char *text) {
   a->check_line_kmh = v;
   a->check_pending = 1;
   tui_app_status(a, 0, "EN 1991-2 check running: %s, line speed %.0f km/h, HSLM-A1..A10 (the workbench waits)...",
-                 s == BL_APPROACH_BRIDGE ? "bridge-only" : s == BL_APPROACH_1 ? "Approach 1" : "Approach 2", v);
+                 s == BL_CHECK_EN_BEAM ? "bridge-only" : bl_approach_title(s), v);
 }
 
 static void line(tui_app *a, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -73,7 +78,7 @@ static void run_check(tui_app *a) {
   }
   int fe;
   bl_approach solver = check_solver(a, &fe);
-  double step = solver == BL_APPROACH_BRIDGE ? m.study.v_step : fmax(m.study.v_step, TUI_CHECK_STEP_INTERACTION);
+  double step = solver == BL_CHECK_EN_BEAM ? m.study.v_step : fmax(m.study.v_step, TUI_CHECK_STEP_INTERACTION);
   bl_train *trains = NULL;
   int ntrains = 0;
   bl_check_result r;
@@ -95,7 +100,7 @@ static void run_check(tui_app *a) {
         }
       }
       run->complete = 1, run->L = m.bridge.L, run->npoints = r.npoints;
-      run->cutoff_Hz = solver == BL_APPROACH_BRIDGE ? r.f_lim_Hz : r.lp_fc_Hz;
+      run->cutoff_Hz = solver == BL_CHECK_EN_BEAM ? r.f_lim_Hz : r.lp_fc_Hz;
       snprintf(run->solver, sizeof run->solver, "EN check");
       snprintf(run->tag, sizeof run->tag, "EN HSLM envelope");
       tui_runs_add(&a->runs, run);
@@ -112,11 +117,13 @@ static void run_check(tui_app *a) {
     char mat[160];
     bl_check_material_text(&r, mat, sizeof mat);
     line(a, "EN 1991-2 check: %s", r.pass ? "PASS" : "FAIL");
-    line(a, "solver: %s%s; the model as edited (ballast.kx = %.4g N/m^2)", r.solver_name,
-         fe ? " (the runs' FE reference is no check solver)" : "", m.ballast.kx);
+    bl_approach run_s = a->run_approach ? (bl_approach)a->run_approach : a->model.solver.approach;
+    line(a, "solver: %s%s%s%s; the model as edited (ballast.kx = %.4g N/m^2)", r.solver_name,
+         fe ? " (the runs' " : "", fe ? bl_approach_title(run_s) : "", fe ? " is no check solver)" : "",
+         m.ballast.kx);
     line(a, "line speed %.0f km/h: speeds %.1f..%.1f m/s (%.0f..%.0f km/h), step %g m/s, %d trains", r.line_speed_kmh,
          r.v_min, r.v_max_checked, 3.6 * r.v_min, 3.6 * r.v_max_checked, r.v_step, r.ntrains);
-    if (solver == BL_APPROACH_BRIDGE)
+    if (solver == BL_CHECK_EN_BEAM)
       line(a, "damping %.4f %% + delta zeta %.4f %%, material %s", 100 * r.zeta_bridge, 100 * r.delta_zeta, mat);
     else
       line(a, "damping: the model's bridge.zeta %.4f %% and dashpots (bridge.material %s: the bridge-only "
@@ -124,9 +131,9 @@ static void run_check(tui_app *a) {
     line(a, "max a = %.3f m/s^2 (%s at %.1f m/s = %.0f km/h), limit %.1f m/s^2: %s", r.a_env,
          r.a_env_train >= 0 ? r.trains[r.a_env_train].name : "-", r.a_env_v, 3.6 * r.a_env_v, r.limit_a,
          r.pass ? "PASS" : "FAIL");
-    if (solver != BL_APPROACH_BRIDGE && step > 0.5)
-      line(a, "(speed step %g m/s here; `ballast check --solver %d` checks every 0.5 m/s)", step,
-           solver == BL_APPROACH_1 ? 1 : 2);
+    if (solver != BL_CHECK_EN_BEAM && step > 0.5)
+      line(a, "(speed step %g m/s here; `ballast check --solver %s` checks every 0.5 m/s)", step,
+           bl_approach_name(solver));
     line(a, "the envelope over the trains is in the plot; any key closes this panel");
     a->mode = TUI_MODE_CHECK;
     tui_app_status(a, !r.pass, "EN 1991-2 check: %s (max a %.2f m/s^2, limit %.1f); C again for another line speed",

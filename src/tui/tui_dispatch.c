@@ -173,11 +173,7 @@ static void handle_browse(tui_app *a, const tui_event *ev) {
   case TUI_A_FIND: tui_open_prompt(a, TUI_PROMPT_FIND, "go to parameter", ""); break;
   case TUI_A_HELP: a->mode = TUI_MODE_HELP; break;
   case TUI_A_SOLVER: {
-    /* what-if default first, then the others, then the model's own */
-    static const int ORDER[] = {BL_APPROACH_2, BL_APPROACH_1, BL_APPROACH_FE, BL_APPROACH_BRIDGE, 0};
-    int k = 0;
-    while (k < 4 && ORDER[k] != a->run_approach) k++;
-    a->run_approach = ORDER[(k + 1) % 5];
+    a->run_approach = tui_next_solver(a->run_approach);
     char t[96];
     tui_app_status(a, 0, "runs use %s", tui_app_solver_text(a, t, sizeof t));
     break;

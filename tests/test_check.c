@@ -286,7 +286,7 @@ static void test_seeds_fractile(void **st) {
       bl_spectrum_opts so = {.npoints = 11, .cutoff_Hz = r.lp_fc_Hz, .threads = 1};
       double v = r.trains[0].rows[k].v;
       if (bl_spectrum_run(sv, &v, 1, &so, &sp, &e)) fail_msg("%s", e.msg);
-      w[s] = sp.rows[0].w.value, a[s] = sp.rows[0].af.value;
+      w[s] = sp.rows[0].pk[BL_QTY_DISP].value, a[s] = sp.rows[0].pk[BL_QTY_ACC_FILTERED].value;
       bl_spectrum_free(&sp);
       bl_solver_free(sv);
       bl_model_free(&ms);

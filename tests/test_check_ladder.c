@@ -205,14 +205,14 @@ static void test_kx_rule(void **st) {
   if (bl_spectrum_run_kx(&m, BL_APPROACH_2, &r, v, 4, &so, NULL, &sp, &ks, &e)) fail_msg("%s", e.msg);
   assert_int_equal(ks.nconverged, 4);
   double wmin = INFINITY, wmax = 0;
-  for (int i = 0; i < 4; i++) wmin = fmin(wmin, sp.rows[i].w.value), wmax = fmax(wmax, sp.rows[i].w.value);
+  for (int i = 0; i < 4; i++) wmin = fmin(wmin, sp.rows[i].pk[BL_QTY_DISP].value), wmax = fmax(wmax, sp.rows[i].pk[BL_QTY_DISP].value);
   double klo = stollwitzer(&m, wmax), khi = stollwitzer(&m, wmin);
   for (int i = 0; i < 4; i++) {
     print_message("kx rule: v = %g m/s: w = %.4f mm, kx = %.4e N/m^2 (%d iterations); regression at this w %.4e\n",
-                  v[i], 1e3 * sp.rows[i].w.value, ks.kx[i], ks.iter[i], stollwitzer(&m, sp.rows[i].w.value));
+                  v[i], 1e3 * sp.rows[i].pk[BL_QTY_DISP].value, ks.kx[i], ks.iter[i], stollwitzer(&m, sp.rows[i].pk[BL_QTY_DISP].value));
     assert_true(ks.iter[i] >= 1 && ks.iter[i] <= BL_KX_RULE_MAXIT);
     /* the accepted kx is the regression's at the run's own deflection to the stopping tolerance */
-    assert_true(fabs(ks.kx[i] / stollwitzer(&m, sp.rows[i].w.value) - 1) < 2 * BL_KX_RULE_TOL);
+    assert_true(fabs(ks.kx[i] / stollwitzer(&m, sp.rows[i].pk[BL_QTY_DISP].value) - 1) < 2 * BL_KX_RULE_TOL);
     assert_true(ks.kx[i] >= klo * (1 - BL_KX_RULE_TOL) && ks.kx[i] <= khi * (1 + BL_KX_RULE_TOL));
   }
   bl_spectrum_free(&sp);

@@ -206,10 +206,10 @@ static void make_spectrum(bl_spectrum *sp, int n) {
   for (int r = 0; r < n; r++) {
     bl_spectrum_row *row = &sp->rows[r];
     row->v = 10 + 0.5 * r;
-    row->w = (bl_peak){1e-3 * (1 + r), 8.75, 0.1 * r};
-    row->a = (bl_peak){3.0 + r, 4.375, 0.2 * r};
-    row->af = (bl_peak){2.0 + r, 8.75, 0.3 * r};
-    row->wrel = (bl_peak){0.9e-3 * (1 + r), 8.75, 0.4 * r};
+    row->pk[BL_QTY_DISP] = (bl_peak){1e-3 * (1 + r), 8.75, 0.1 * r};
+    row->pk[BL_QTY_ACC] = (bl_peak){3.0 + r, 4.375, 0.2 * r};
+    row->pk[BL_QTY_ACC_FILTERED] = (bl_peak){2.0 + r, 8.75, 0.3 * r};
+    row->pk[BL_QTY_REL] = (bl_peak){0.9e-3 * (1 + r), 8.75, 0.4 * r};
     row->done = r != 1; /* row 1 "not computed" (interrupted run) */
     sp->ndone += row->done;
   }
@@ -240,9 +240,9 @@ static void test_spectrum_csv_done_rows_only(void **state) {
     double v = strtod(p, &p);
     assert_rel(v, sp.rows[r].v, 1e-12);
     p++;
-    assert_rel(strtod(p, &p), sp.rows[r].w.value, 1e-11);
+    assert_rel(strtod(p, &p), sp.rows[r].pk[BL_QTY_DISP].value, 1e-11);
     p++;
-    assert_rel(strtod(p, &p), sp.rows[r].w.x, 1e-11);
+    assert_rel(strtod(p, &p), sp.rows[r].pk[BL_QTY_DISP].x, 1e-11);
     r++;
     rows++;
   }
@@ -296,7 +296,7 @@ static void test_spectrum_json(void **state) {
   (void)state;
   bl_spectrum sp;
   make_spectrum(&sp, 3);
-  sp.rows[2].a.value = NAN; /* non-finite becomes null, never NaN */
+  sp.rows[2].pk[BL_QTY_ACC].value = NAN; /* non-finite becomes null, never NaN */
   char path[512];
   snprintf(path, sizeof path, "%s/s.json", tmpdir);
   bl_error err;

@@ -260,7 +260,7 @@ static void test_queue_exactly_once(void **state) {
 /* ---------------------------------------------------------------- runs */
 
 static int rows_equal(const bl_spectrum_row *a, const bl_spectrum_row *b) {
-  const bl_peak *pa[4] = {&a->w, &a->a, &a->af, &a->wrel}, *pb[4] = {&b->w, &b->a, &b->af, &b->wrel};
+  const bl_peak *pa[4] = {&a->pk[BL_QTY_DISP], &a->pk[BL_QTY_ACC], &a->pk[BL_QTY_ACC_FILTERED], &a->pk[BL_QTY_REL]}, *pb[4] = {&b->pk[BL_QTY_DISP], &b->pk[BL_QTY_ACC], &b->pk[BL_QTY_ACC_FILTERED], &b->pk[BL_QTY_REL]};
   for (int q = 0; q < 4; q++)
     if (memcmp(&pa[q]->value, &pb[q]->value, sizeof(double)) || memcmp(&pa[q]->x, &pb[q]->x, sizeof(double)) ||
         memcmp(&pa[q]->t, &pb[q]->t, sizeof(double)))
@@ -305,15 +305,15 @@ static void test_run_against_direct(void **state) {
     assert_true(sp[k].cutoff_Hz == r.sets[0].cutoff_Hz);
   }
   /* different seeds give different responses (the profiles differ) */
-  assert_true(sp[0].rows[1].af.value != sp[1].rows[1].af.value);
+  assert_true(sp[0].rows[1].pk[BL_QTY_ACC_FILTERED].value != sp[1].rows[1].pk[BL_QTY_ACC_FILTERED].value);
   /* statistics against a direct computation from the ordinary spectra */
   double frac[2] = {50, 95};
   assert_int_equal(bl_mc_compute_stats(&r, frac, 2, &err), 0);
   for (int v = 0; v < NV; v++)
-    for (int q = 0; q < BL_MC_NQ; q++) {
+    for (int q = 0; q < BL_QTY_N; q++) {
       double x[NS], sum = 0, mx = -1, mn = INFINITY;
       for (int k = 0; k < NS; k++) {
-        x[k] = bl_mc_row_value(&sp[k].rows[v], q);
+        x[k] = sp[k].rows[v].pk[q].value;
         sum += x[k];
         mx = fmax(mx, x[k]);
         mn = fmin(mn, x[k]);
@@ -369,7 +369,7 @@ static void test_seed_independence(void **state) {
     assert_true(rows_equal(&bl_mc_spectrum_rows(&ra, 0, 0)[v], &bl_mc_spectrum_rows(&rb, 0, 1)[v]));
     assert_true(rows_equal(&bl_mc_spectrum_rows(&ra, 0, 1)[v], &bl_mc_spectrum_rows(&rb, 0, 3)[v]));
     /* the second parameter set (kx x 10) is a different system */
-    assert_true(bl_mc_spectrum_rows(&rb, 1, 1)[v].w.value != bl_mc_spectrum_rows(&rb, 0, 1)[v].w.value);
+    assert_true(bl_mc_spectrum_rows(&rb, 1, 1)[v].pk[BL_QTY_DISP].value != bl_mc_spectrum_rows(&rb, 0, 1)[v].pk[BL_QTY_DISP].value);
   }
   bl_mc_result_free(&ra);
   bl_mc_result_free(&rb);

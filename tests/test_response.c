@@ -79,9 +79,21 @@ static void test_names(void **state) {
     assert_string_equal(bl_quantity_get((bl_quantity)q)->name, names[q]);
   }
   assert_null(bl_quantity_find("speed"));
+  /* the table's rows in enum order, with the column labels the CSV writers
+   * print (output-formats.md: max|w_b| ... max|a_b| <filter> ... max|w_rel|) */
+  const char *labels[] = {"max|w_b|", "max|a_b|", "max|a_b| filtered@60Hz", "max|w_rel|"};
+  for (int q = 0; q < BL_QTY_N; q++) {
+    char lab[64];
+    assert_int_equal(bl_quantity_get((bl_quantity)q)->q, q);
+    bl_quantity_label((bl_quantity)q, "filtered@60Hz", lab, sizeof lab);
+    assert_string_equal(lab, labels[q]);
+  }
+  assert_null(bl_quantity_get(BL_QTY_N));
+  assert_true(bl_quantity_get(BL_QTY_ACC_FILTERED)->flags & BL_QTY_FILTERED);
+  assert_true(bl_quantity_get(BL_QTY_REL)->flags & BL_QTY_SPAN);
   bl_spectrum_row row;
   memset(&row, 0, sizeof row);
-  row.af.value = 3;
+  row.pk[BL_QTY_ACC_FILTERED].value = 3;
   assert_true(bl_row_peak(&row, BL_QTY_ACC_FILTERED)->value == 3);
   const char *app[] = {"1", "2", "fe", "bridge"}, *tag[] = {"a1", "a2", "fe", "bridge"};
   for (int i = 0; i < 4; i++) {
@@ -122,11 +134,11 @@ static void test_point_peaks(void **state) {
   bl_spectrum_row r0, r1;
   assert_int_equal(bl_history_point_peaks(&h, 0, 10, 30, &r0), 0);
   assert_int_equal(bl_history_point_peaks(&h, 1, 10, 30, &r1), 0);
-  assert_true(fabs(r0.w.value - 1) < 1e-6 && r0.w.x == 1);
-  assert_true(fabs(r1.w.value - 2) < 1e-6 && r1.w.x == 2);
-  assert_true(fabs(r0.af.value - 1) < 0.01); /* 5 Hz passes */
-  assert_true(r1.af.value < 0.5);             /* 40 Hz is damped (|H|^2 = 0.09 away from the ends) */
-  assert_true(isnan(r0.wrel.value));
+  assert_true(fabs(r0.pk[BL_QTY_DISP].value - 1) < 1e-6 && r0.pk[BL_QTY_DISP].x == 1);
+  assert_true(fabs(r1.pk[BL_QTY_DISP].value - 2) < 1e-6 && r1.pk[BL_QTY_DISP].x == 2);
+  assert_true(fabs(r0.pk[BL_QTY_ACC_FILTERED].value - 1) < 0.01); /* 5 Hz passes */
+  assert_true(r1.pk[BL_QTY_ACC_FILTERED].value < 0.5);             /* 40 Hz is damped (|H|^2 = 0.09 away from the ends) */
+  assert_true(isnan(r0.pk[BL_QTY_REL].value));
   /* the same numbers as the whole-history evaluation of that point alone */
   double w1[2000], a1[2000];
   for (long k = 0; k < n; k++) w1[k] = h.w[2 * k + 1], a1[k] = h.a[2 * k + 1];
@@ -134,7 +146,7 @@ static void test_point_peaks(void **state) {
   one.npoints = 1, one.x = &x[1], one.w = w1, one.a = a1;
   bl_spectrum_row direct;
   assert_int_equal(bl_history_peaks(&one, 10, 30, &direct), 0);
-  assert_true(direct.af.value == r1.af.value && direct.af.t == r1.af.t && direct.a.value == r1.a.value);
+  assert_true(direct.pk[BL_QTY_ACC_FILTERED].value == r1.pk[BL_QTY_ACC_FILTERED].value && direct.pk[BL_QTY_ACC_FILTERED].t == r1.pk[BL_QTY_ACC_FILTERED].t && direct.pk[BL_QTY_ACC].value == r1.pk[BL_QTY_ACC].value);
   free(h.t), free(h.w), free(h.a);
 }
 

@@ -168,10 +168,10 @@ static void test_a1_a2(void **st) {
   double vs[3] = {50, 70, 90};
   for (int i = 0; i < 3; i++) {
     bl_spectrum_row r1 = peaks(&m, BL_APPROACH_1, vs[i]), r2 = peaks(&m, BL_APPROACH_2, vs[i]);
-    print_message("v %.0f: w A1 %.5e A2 %.5e (%.3f %%); a_f A1 %.4f A2 %.4f (%.3f %%)\n", vs[i], r1.w.value, r2.w.value,
-                  100 * rel(r2.w.value, r1.w.value), r1.af.value, r2.af.value, 100 * rel(r2.af.value, r1.af.value));
-    assert_true(rel(r2.w.value, r1.w.value) < 0.01);
-    assert_true(rel(r2.af.value, r1.af.value) < 0.02); /* achieved: <= 1.4 % (50 m/s) */
+    print_message("v %.0f: w A1 %.5e A2 %.5e (%.3f %%); a_f A1 %.4f A2 %.4f (%.3f %%)\n", vs[i], r1.pk[BL_QTY_DISP].value, r2.pk[BL_QTY_DISP].value,
+                  100 * rel(r2.pk[BL_QTY_DISP].value, r1.pk[BL_QTY_DISP].value), r1.pk[BL_QTY_ACC_FILTERED].value, r2.pk[BL_QTY_ACC_FILTERED].value, 100 * rel(r2.pk[BL_QTY_ACC_FILTERED].value, r1.pk[BL_QTY_ACC_FILTERED].value));
+    assert_true(rel(r2.pk[BL_QTY_DISP].value, r1.pk[BL_QTY_DISP].value) < 0.01);
+    assert_true(rel(r2.pk[BL_QTY_ACC_FILTERED].value, r1.pk[BL_QTY_ACC_FILTERED].value) < 0.02); /* achieved: <= 1.4 % (50 m/s) */
   }
   bl_model_free(&m);
 }
@@ -184,25 +184,25 @@ static void test_newmark_rk4_dt(void **st) {
   bl_spectrum_row nm = peaks(&m, BL_APPROACH_1, 70);
   m.solver.integrator = BL_INTEG_RK4;
   bl_spectrum_row rk = peaks(&m, BL_APPROACH_1, 70);
-  print_message("Newmark vs RK4 (dt 1e-4): w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(rk.w.value, nm.w.value),
-                100 * rel(rk.af.value, nm.af.value), 100 * rel(rk.a.value, nm.a.value));
-  assert_true(rel(rk.w.value, nm.w.value) < 0.002);
-  assert_true(rel(rk.af.value, nm.af.value) < 0.002);
+  print_message("Newmark vs RK4 (dt 1e-4): w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(rk.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value),
+                100 * rel(rk.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value), 100 * rel(rk.pk[BL_QTY_ACC].value, nm.pk[BL_QTY_ACC].value));
+  assert_true(rel(rk.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value) < 0.002);
+  assert_true(rel(rk.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value) < 0.002);
   m.solver.integrator = BL_INTEG_NEWMARK;
   m.solver.dt = 2e-4;
   bl_spectrum_row c2 = peaks(&m, BL_APPROACH_1, 70);
   m.solver.dt = 1e-4;
-  print_message("dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(c2.w.value, nm.w.value),
-                100 * rel(c2.af.value, nm.af.value));
-  assert_true(rel(c2.w.value, nm.w.value) < 0.005);
-  assert_true(rel(c2.af.value, nm.af.value) < 0.005);
+  print_message("dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(c2.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value),
+                100 * rel(c2.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value));
+  assert_true(rel(c2.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value) < 0.005);
+  assert_true(rel(c2.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value) < 0.005);
   /* Approach 2 likewise */
   bl_spectrum_row b1 = peaks(&m, BL_APPROACH_2, 70);
   m.solver.dt = 2e-4;
   bl_spectrum_row b2 = peaks(&m, BL_APPROACH_2, 70);
-  print_message("Approach 2 dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(b2.w.value, b1.w.value),
-                100 * rel(b2.af.value, b1.af.value));
-  assert_true(rel(b2.w.value, b1.w.value) < 0.005 && rel(b2.af.value, b1.af.value) < 0.005);
+  print_message("Approach 2 dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(b2.pk[BL_QTY_DISP].value, b1.pk[BL_QTY_DISP].value),
+                100 * rel(b2.pk[BL_QTY_ACC_FILTERED].value, b1.pk[BL_QTY_ACC_FILTERED].value));
+  assert_true(rel(b2.pk[BL_QTY_DISP].value, b1.pk[BL_QTY_DISP].value) < 0.005 && rel(b2.pk[BL_QTY_ACC_FILTERED].value, b1.pk[BL_QTY_ACC_FILTERED].value) < 0.005);
   bl_model_free(&m);
 }
 
@@ -214,10 +214,10 @@ static void test_nr_convergence(void **st) {
   bl_spectrum_row a = peaks(&m, BL_APPROACH_1, 70);
   m.solver.Nr = 200;
   bl_spectrum_row b = peaks(&m, BL_APPROACH_1, 70);
-  print_message("Nr 100 -> 200: w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(a.w.value, b.w.value),
-                100 * rel(a.af.value, b.af.value), 100 * rel(a.a.value, b.a.value));
-  assert_true(rel(a.af.value, b.af.value) < 0.01);
-  assert_true(rel(a.w.value, b.w.value) < 0.01);
+  print_message("Nr 100 -> 200: w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(a.pk[BL_QTY_DISP].value, b.pk[BL_QTY_DISP].value),
+                100 * rel(a.pk[BL_QTY_ACC_FILTERED].value, b.pk[BL_QTY_ACC_FILTERED].value), 100 * rel(a.pk[BL_QTY_ACC].value, b.pk[BL_QTY_ACC].value));
+  assert_true(rel(a.pk[BL_QTY_ACC_FILTERED].value, b.pk[BL_QTY_ACC_FILTERED].value) < 0.01);
+  assert_true(rel(a.pk[BL_QTY_DISP].value, b.pk[BL_QTY_DISP].value) < 0.01);
   bl_model_free(&m);
 }
 
@@ -289,9 +289,9 @@ static void test_convective(void **st) {
   }
   print_message("convective terms: w %.4e kept, %.4e dropped (+%.1f %%); max dynamic contact force on the bridge "
                 "%.1f kN kept, %.1f kN dropped\n",
-                r[0].w.value, r[1].w.value, 100 * (r[1].w.value / r[0].w.value - 1), pmax[0] / 1e3, pmax[1] / 1e3);
+                r[0].pk[BL_QTY_DISP].value, r[1].pk[BL_QTY_DISP].value, 100 * (r[1].pk[BL_QTY_DISP].value / r[0].pk[BL_QTY_DISP].value - 1), pmax[0] / 1e3, pmax[1] / 1e3);
   /* dropping them changes the response measurably (share/doc/model.md: 16-22 % in an FE model) */
-  assert_true(fabs(r[1].w.value / r[0].w.value - 1) > 0.02 || fabs(pmax[1] - pmax[0]) > 5e3);
+  assert_true(fabs(r[1].pk[BL_QTY_DISP].value / r[0].pk[BL_QTY_DISP].value - 1) > 0.02 || fabs(pmax[1] - pmax[0]) > 5e3);
   bl_solver_free(s);
   bl_model_free(&m);
 }
@@ -501,17 +501,17 @@ static void test_modal_peaks(void **st) {
       bl_spectrum_row hr;
       assert_int_equal(bl_history_peaks(&h, m.bridge.L, cut, &hr), 0);
       const bl_spectrum_row *mr = &sp.rows[0];
-      const bl_peak *pm[3] = {&mr->w, &mr->a, &mr->wrel}, *ph[3] = {&hr.w, &hr.a, &hr.wrel};
+      const bl_peak *pm[3] = {&mr->pk[BL_QTY_DISP], &mr->pk[BL_QTY_ACC], &mr->pk[BL_QTY_REL]}, *ph[3] = {&hr.pk[BL_QTY_DISP], &hr.pk[BL_QTY_ACC], &hr.pk[BL_QTY_REL]};
       for (int q = 0; q < 3; q++) {
         assert_true(pm[q]->value == ph[q]->value && pm[q]->value > 0);
         assert_true(pm[q]->x == ph[q]->x);
         assert_true(fabs(pm[q]->t - ph[q]->t) < 1e-9);
       }
-      if (sup) assert_true(rel(mr->wrel.value, mr->w.value) > 1e-3);
+      if (sup) assert_true(rel(mr->pk[BL_QTY_REL].value, mr->pk[BL_QTY_DISP].value) > 1e-3);
       print_message("modal peaks %s %s: w %.6e a %.6e wrel %.6e equal; a_f %.9e vs %.9e (%.1e)\n", bl_solver_name(s),
-                    sup ? "soil" : "rigid", mr->w.value, mr->a.value, mr->wrel.value, mr->af.value, hr.af.value,
-                    rel(mr->af.value, hr.af.value));
-      assert_true(rel(mr->af.value, hr.af.value) < 1e-12);
+                    sup ? "soil" : "rigid", mr->pk[BL_QTY_DISP].value, mr->pk[BL_QTY_ACC].value, mr->pk[BL_QTY_REL].value, mr->pk[BL_QTY_ACC_FILTERED].value, hr.pk[BL_QTY_ACC_FILTERED].value,
+                    rel(mr->pk[BL_QTY_ACC_FILTERED].value, hr.pk[BL_QTY_ACC_FILTERED].value));
+      assert_true(rel(mr->pk[BL_QTY_ACC_FILTERED].value, hr.pk[BL_QTY_ACC_FILTERED].value) < 1e-12);
       bl_history_free(&h);
       bl_spectrum_free(&sp);
       bl_solver_free(s);

@@ -39,8 +39,8 @@ static pk main_peak(const bl_model *m, int threads, bl_spectrum *keep) {
   if (bl_spectrum_run(s, v, n, &o, &sp, &e)) fail_msg("%s", e.msg);
   pk p = {0, 0, 0};
   for (int i = 0; i < n; i++) {
-    if (sp.rows[i].w.value > p.w) p.w = sp.rows[i].w.value, p.v = sp.rows[i].v;
-    if (sp.rows[i].af.value > p.a) p.a = sp.rows[i].af.value;
+    if (sp.rows[i].pk[BL_QTY_DISP].value > p.w) p.w = sp.rows[i].pk[BL_QTY_DISP].value, p.v = sp.rows[i].v;
+    if (sp.rows[i].pk[BL_QTY_ACC_FILTERED].value > p.a) p.a = sp.rows[i].pk[BL_QTY_ACC_FILTERED].value;
   }
   if (keep) *keep = sp;
   else bl_spectrum_free(&sp);

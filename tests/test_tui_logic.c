@@ -320,10 +320,10 @@ static tui_run *spectrum_run(bl_model *m, int nrows, double scale) {
   r->nrows = nrows;
   for (int i = 0; i < nrows; i++) {
     r->rows[i].v = 10 + i;
-    r->rows[i].w.value = scale * 1e-3 * (1 + i % 3);
-    r->rows[i].af.value = scale * (i + 1);
-    r->rows[i].a.value = scale * (i + 2);
-    r->rows[i].wrel.value = scale * 0.5e-3;
+    r->rows[i].pk[BL_QTY_DISP].value = scale * 1e-3 * (1 + i % 3);
+    r->rows[i].pk[BL_QTY_ACC_FILTERED].value = scale * (i + 1);
+    r->rows[i].pk[BL_QTY_ACC].value = scale * (i + 2);
+    r->rows[i].pk[BL_QTY_REL].value = scale * 0.5e-3;
     r->rows[i].done = 1;
   }
   return r;
@@ -440,7 +440,7 @@ static void test_plot_series(void **state) {
   info.v_res[0][2] = 11.5;
   info.v_res[0][3] = 5;
   tui_plotdata pd;
-  assert_int_equal(tui_plot_build(&pd, runs, 2, TUI_Q_W, info.v_res[0], 60, 20, NULL), 0);
+  assert_int_equal(tui_plot_build(&pd, runs, 2, BL_QTY_DISP, info.v_res[0], 60, 20, NULL), 0);
   assert_int_equal(pd.plot.nseries, 2);
   assert_string_equal(pd.plot.series[1].label, "#2 kx=2e7");
   assert_int_equal(pd.plot.series[0].n, 7);
@@ -450,27 +450,27 @@ static void test_plot_series(void **state) {
   assert_true(pd.plot.vmarks[0] == 13 && pd.plot.vmarks[1] == 11.5);
   assert_string_equal(pd.plot.vmark_labels[0], "v2");
   tui_plot_free(&pd);
-  assert_int_equal(tui_plot_build(&pd, runs, 2, TUI_Q_AF, info.v_res[0], 60, 20, NULL), 0);
+  assert_int_equal(tui_plot_build(&pd, runs, 2, BL_QTY_ACC_FILTERED, info.v_res[0], 60, 20, NULL), 0);
   assert_int_equal(pd.plot.has_hline, 1);
   assert_true(pd.plot.hline == 3.5);
   assert_true(pd.plot.series[0].y[3] == 4);
   tui_plot_free(&pd);
-  assert_int_equal(tui_plot_build(&pd, runs, 2, TUI_Q_A, NULL, 60, 20, NULL), 0);
+  assert_int_equal(tui_plot_build(&pd, runs, 2, BL_QTY_ACC, NULL, 60, 20, NULL), 0);
   assert_true(pd.plot.series[0].y[3] == 5);
   assert_int_equal(pd.plot.nvmarks, 0);
   tui_plot_free(&pd);
 
   /* a long spectrum in a narrow pane: two points per column, peak kept */
   tui_run *lng = spectrum_run(&m, 500, 1);
-  lng->rows[333].w.value = 0.05;
+  lng->rows[333].pk[BL_QTY_DISP].value = 0.05;
   const tui_run *lr[1] = {lng};
-  assert_int_equal(tui_plot_build(&pd, lr, 1, TUI_Q_W, NULL, 50, 20, NULL), 0);
+  assert_int_equal(tui_plot_build(&pd, lr, 1, BL_QTY_DISP, NULL, 50, 20, NULL), 0);
   assert_true(pd.plot.series[0].n <= 100 && pd.plot.series[0].n >= 50);
   double top = 0;
   for (int k = 0; k < pd.plot.series[0].n; k++) top = fmax(top, pd.plot.series[0].y[k]);
   assert_true(top == 50.0);
   tui_plot_free(&pd);
-  assert_int_equal(tui_plot_build(&pd, lr, 1, TUI_Q_W, NULL, 1000, 600, NULL), 0);
+  assert_int_equal(tui_plot_build(&pd, lr, 1, BL_QTY_DISP, NULL, 1000, 600, NULL), 0);
   assert_int_equal(pd.plot.series[0].n, 500); /* a PNG is wide enough for all */
   tui_plot_free(&pd);
   tui_run_free(lng);
@@ -487,7 +487,7 @@ static void test_plot_series(void **state) {
   }
   h->w3[3 * 4321 + 1] = 9e-3; /* a spike */
   const tui_run *hr[1] = {h};
-  assert_int_equal(tui_plot_build(&pd, hr, 1, TUI_Q_W, info.v_res[0], 50, 20, NULL), 0);
+  assert_int_equal(tui_plot_build(&pd, hr, 1, BL_QTY_DISP, info.v_res[0], 50, 20, NULL), 0);
   assert_true(pd.plot.series[0].n <= 2 * 50);
   assert_true(pd.plot.series[0].n >= 50);
   double ymax = -INFINITY, ymin = INFINITY, tmin = INFINITY, tmax = -INFINITY;
@@ -505,7 +505,7 @@ static void test_plot_series(void **state) {
   assert_int_equal(pd.plot.nvmarks, 0); /* no speed axis */
   tui_plot_free(&pd);
   /* relative displacement at midspan, eq. (49): w(L/2) - (w(0) + w(L))/2 */
-  assert_int_equal(tui_plot_build(&pd, hr, 1, TUI_Q_WREL, NULL, 0, 0, NULL), 0);
+  assert_int_equal(tui_plot_build(&pd, hr, 1, BL_QTY_REL, NULL, 0, 0, NULL), 0);
   assert_int_equal(pd.plot.series[0].n, nt);
   assert_true(fabs(pd.plot.series[0].y[100] - 1e3 * (2e-3 - 1e-3) * sin(1.0)) < 1e-12);
   tui_plot_free(&pd);

@@ -105,10 +105,10 @@ static void test_spectrum_matches_direct_run(void **state) {
   assert_true(r->complete);
   for (int i = 0; i < 3; i++) {
     assert_true(r->rows[i].v == sp.rows[i].v);
-    assert_true(r->rows[i].w.value == sp.rows[i].w.value);
-    assert_true(r->rows[i].af.value == sp.rows[i].af.value);
-    assert_true(r->rows[i].wrel.value == sp.rows[i].wrel.value);
-    assert_true(r->rows[i].w.value > 0);
+    assert_true(r->rows[i].pk[BL_QTY_DISP].value == sp.rows[i].pk[BL_QTY_DISP].value);
+    assert_true(r->rows[i].pk[BL_QTY_ACC_FILTERED].value == sp.rows[i].pk[BL_QTY_ACC_FILTERED].value);
+    assert_true(r->rows[i].pk[BL_QTY_REL].value == sp.rows[i].pk[BL_QTY_REL].value);
+    assert_true(r->rows[i].pk[BL_QTY_DISP].value > 0);
   }
   tui_run_free(r);
   tui_worker_destroy(&w);
@@ -162,16 +162,16 @@ static void test_crossing_and_solver_reuse(void **state) {
     assert_true(r->speed == speeds[k]);
     if (k == 0) {
       assert_int_equal(r->nt, h.nt);
-      assert_true(r->peaks.w.value == row.w.value);
-      assert_true(r->peaks.af.value == row.af.value);
+      assert_true(r->peaks.pk[BL_QTY_DISP].value == row.pk[BL_QTY_DISP].value);
+      assert_true(r->peaks.pk[BL_QTY_ACC_FILTERED].value == row.pk[BL_QTY_ACC_FILTERED].value);
       for (long i = 0; i < h.nt; i += 97) assert_true(r->w3[3 * i + 1] == h.w[3 * i + 1]);
       /* the filtered midspan trace drawn in the plot peaks where the
        * spectrum's filtered peak does (rigid supports: the ends are still) */
       double amax = 0;
       for (long i = 0; i < r->nt; i++) amax = fmax(amax, fabs(r->af_mid[i]));
-      assert_true(fabs(amax - row.af.value) <= 1e-9 * row.af.value);
+      assert_true(fabs(amax - row.pk[BL_QTY_ACC_FILTERED].value) <= 1e-9 * row.pk[BL_QTY_ACC_FILTERED].value);
     } else {
-      assert_true(r->peaks.w.value != row.w.value);
+      assert_true(r->peaks.pk[BL_QTY_DISP].value != row.pk[BL_QTY_DISP].value);
     }
     tui_run_free(r);
   }
@@ -208,7 +208,7 @@ static void test_cancel_keeps_finished_speeds(void **state) {
   assert_true(r->nrows >= 2 && r->nrows < 141);
   for (int i = 0; i < r->nrows; i++) {
     assert_true(r->rows[i].done);
-    assert_true(r->rows[i].w.value > 0);
+    assert_true(r->rows[i].pk[BL_QTY_DISP].value > 0);
     if (i) assert_true(r->rows[i].v > r->rows[i - 1].v);
   }
   tui_run_free(r);
@@ -251,7 +251,7 @@ static void test_sweep_family(void **state) {
     assert_int_equal(runs[i]->nrows, 2);
   }
   /* each member ran with its own kx */
-  assert_true(runs[1]->rows[0].w.value != runs[0]->rows[0].w.value);
+  assert_true(runs[1]->rows[0].pk[BL_QTY_DISP].value != runs[0]->rows[0].pk[BL_QTY_DISP].value);
   const char *want[2] = {"5.2e+06", "2.08e+07"};
   for (int i = 0; i < nr; i++) {
     int found = 0;
@@ -287,7 +287,7 @@ static void test_sweep_base_and_reuse(void **state) {
   tui_run *old = tui_run_new(TUI_RUN_SPECTRUM, &m);
   old->rows = calloc(2, sizeof *old->rows);
   old->nrows = 2;
-  old->rows[0].v = 60, old->rows[1].v = 62, old->rows[0].w.value = 123, old->rows[1].w.value = 456;
+  old->rows[0].v = 60, old->rows[1].v = 62, old->rows[0].pk[BL_QTY_DISP].value = 123, old->rows[1].pk[BL_QTY_DISP].value = 456;
   old->rows[0].done = old->rows[1].done = 1;
   job.reuse[0] = old;
   assert_int_equal(bl_model_copy(&job.model, &m, &err), 0);
@@ -309,10 +309,10 @@ static void test_sweep_base_and_reuse(void **state) {
   for (int i = 0; i < nrest; i++) runs[nr++] = rest[i];
   assert_int_equal(nr, 2);
   assert_string_equal(runs[0]->tag, "kx = 1.04e+07 N/m^2");
-  assert_true(runs[0] == old && runs[0]->rows[1].w.value == 456); /* not run again */
+  assert_true(runs[0] == old && runs[0]->rows[1].pk[BL_QTY_DISP].value == 456); /* not run again */
   assert_int_equal(runs[0]->sweep, 3);
   assert_string_equal(runs[1]->tag, "kx = 2.08e+07 N/m^2"); /* 2 x base, not 2 x 1.04e8 */
-  assert_true(runs[1]->rows[0].w.value > 0 && runs[1]->rows[0].w.value < 1);
+  assert_true(runs[1]->rows[0].pk[BL_QTY_DISP].value > 0 && runs[1]->rows[0].pk[BL_QTY_DISP].value < 1);
   for (int i = 0; i < nr; i++) tui_run_free(runs[i]);
   tui_worker_destroy(&w);
   bl_model_free(&m);
@@ -378,9 +378,9 @@ static void test_progressive_preview(void **state) {
   assert_int_equal(bl_spectrum_run(s, speeds, n, &o, &sp, &err), 0);
   for (int i = 0; i < n; i++) {
     assert_true(runs[0]->rows[i].v == speeds[i]);
-    assert_true(fabs(runs[0]->rows[i].w.value - sp.rows[i].w.value) <= 1e-12 * sp.rows[i].w.value);
-    assert_true(fabs(runs[0]->rows[i].af.value - sp.rows[i].af.value) <= 1e-12 * sp.rows[i].af.value);
-    if (i % 2 == 0) assert_true(pre->rows[i / 2].w.value == runs[0]->rows[i].w.value);
+    assert_true(fabs(runs[0]->rows[i].pk[BL_QTY_DISP].value - sp.rows[i].pk[BL_QTY_DISP].value) <= 1e-12 * sp.rows[i].pk[BL_QTY_DISP].value);
+    assert_true(fabs(runs[0]->rows[i].pk[BL_QTY_ACC_FILTERED].value - sp.rows[i].pk[BL_QTY_ACC_FILTERED].value) <= 1e-12 * sp.rows[i].pk[BL_QTY_ACC_FILTERED].value);
+    if (i % 2 == 0) assert_true(pre->rows[i / 2].pk[BL_QTY_DISP].value == runs[0]->rows[i].pk[BL_QTY_DISP].value);
   }
   bl_spectrum_free(&sp);
   bl_solver_free(s);

@@ -138,9 +138,11 @@ keys r
 check "second run finished" "run #2: 3 speeds" 300
 check "legend names the change" "#2 kx=2.08e\+07" 5
 keys v
-check "view toggles to filtered acceleration" "acceleration \(filtered\) spectrum" 5
+check "view toggles to raw acceleration (the quantity table's order)" "acceleration \(raw\) spectrum" 5
+keys v
+check "then to filtered acceleration" "acceleration \(filtered\) spectrum" 5
 check "3.5 m/s^2 line in the legend" "3\.5 m/s\^2" 5
-keys v v v
+keys v v
 check "back to displacement" "displacement spectrum" 5
 
 # ---- 2. sweep kx ----------------------------------------------------------------------

@@ -19,15 +19,11 @@
 #include "ballast/model.h"
 #include "ballast/spectrum.h"
 
-/* Response quantities of a bl_spectrum_row, in this order. */
-enum { BL_MC_W = 0, BL_MC_A = 1, BL_MC_AF = 2, BL_MC_WREL = 3, BL_MC_NQ = 4 };
 #define BL_MC_MAX_FRACTILES 8
 #define BL_MC_MAX_SEEDS 1000000
 
-/* "w", "a", "af", "wrel"; unit "m" or "m/s^2"; value of a row. */
-const char *bl_mc_quantity_name(int q);
-const char *bl_mc_quantity_unit(int q);
-double bl_mc_row_value(const bl_spectrum_row *row, int q);
+/* The statistics are per quantity of the quantity table (bl_quantity,
+ * response.h: BL_QTY_N of them, in its order). */
 
 /* ------------------------------------------------------------ statistics */
 

@@ -82,11 +82,29 @@ typedef enum {
   BL_QTY_N = 4
 } bl_quantity;
 
+/* What a quantity is (flags of its row in the quantity table). */
+#define BL_QTY_FILTERED 1 /* low-pass filtered: its columns carry the filter's name */
+#define BL_QTY_ACCEL 2    /* an acceleration: the EN 1990 A2.4.4.2.1 deck limit applies */
+#define BL_QTY_SPAN 4     /* needs both supports (eq. 49): NaN at a point alone, not in a history's maxima */
+
+/* One row of the quantity table: everything a writer, a plot or a front end
+ * says about a quantity.  Writers and plots loop over the table
+ * (bl_quantity_get(q) for q < BL_QTY_N); a spectrum row holds the peaks
+ * indexed by bl_quantity (bl_spectrum_row.pk). */
 typedef struct bl_quantity_info {
   bl_quantity q;
-  const char *name;       /* "w", "a", "af", "wrel" (the CSV column names) */
+  const char *name;       /* "w", "a", "af", "wrel": Lua fields, --quantity, seeds statistics */
   const char *alias;      /* the long forms "disp", "acc", "acc_filtered", "rel" */
   const char *unit;       /* SI unit of the peak value */
+  const char *column;     /* "w_b": CSV columns max|w_b| (+ the filter's name when filtered) */
+  const char *json_key;   /* "w_b", "a_b", "a_b_filtered", "w_rel": JSON objects */
+  const char *json_value; /* "value_m", "value_mps2": the value's JSON key */
+  const char *words;      /* "displacement", "acceleration (filtered)": plot titles */
+  const char *symbol;     /* "w_b", "a_b", "w_b,rel": axis labels max |symbol|note [unit] */
+  const char *note;       /* "", ", raw", ", low-pass filtered", " (eq. 49)" */
+  double plot_scale;      /* plotted value = plot_scale * value (1e3: mm) */
+  const char *plot_unit;  /* "mm", "m/s^2" */
+  int flags;              /* BL_QTY_* */
 } bl_quantity_info;
 
 /* The quantity of a name or alias; NULL when unknown. */
@@ -97,6 +115,9 @@ const bl_quantity_info *bl_quantity_get(bl_quantity q);
 
 struct bl_spectrum_row;
 struct bl_peak;
+/* The column label of a quantity: "max|w_b|", or with the filter's name
+ * (bl_filter_name_or) for a filtered one: "max|a_b| filtered@60.7Hz". */
+void bl_quantity_label(bl_quantity q, const char *filter_name, char *buf, size_t len);
 /* The peak of a quantity in a spectrum row. */
 const struct bl_peak *bl_row_peak(const struct bl_spectrum_row *row, bl_quantity q);
 /* Peaks of point i of a history alone (w, a, af; wrel needs both supports

@@ -12,10 +12,7 @@ typedef struct bl_peak { double value, x, t; } bl_peak;
 
 typedef struct bl_spectrum_row {
   double v;             /* speed [m/s] */
-  bl_peak w;            /* max |w_b| [m] */
-  bl_peak a;            /* max |a_b| raw [m/s^2] */
-  bl_peak af;           /* max |a_b| low-pass filtered [m/s^2] */
-  bl_peak wrel;         /* max |w_b,rel| eq. (49) [m] */
+  bl_peak pk[BL_QTY_N]; /* the peak of each quantity (bl_quantity, response.h: w, a, af, wrel) */
   int done;             /* 1 when computed */
 } bl_spectrum_row;
 

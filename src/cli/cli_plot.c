@@ -15,11 +15,17 @@
 /* EN 1990 Annex A2, A2.4.4.2.1: peak deck acceleration on ballasted track. */
 #define EN1990_ACC_LIMIT_BALLASTED 3.5 /* m/s^2 */
 
-int cli_parse_quantity(const char *s, cli_quantity *q) {
-  if (!s || strcmp(s, "disp") == 0) *q = CLI_Q_DISP;
-  else if (strcmp(s, "acc") == 0) *q = CLI_Q_ACC;
-  else if (strcmp(s, "rel") == 0) *q = CLI_Q_REL;
-  else return cli_usage("--quantity: '%s' is not a quantity (allowed: disp, acc, rel)", s);
+int cli_parse_quantity(const char *s, bl_quantity *q) {
+  const bl_quantity_info *qi = bl_quantity_find(s ? s : "disp");
+  if (!qi) {
+    char names[160];
+    size_t n = 0;
+    for (int i = 0; i < BL_QTY_N && n < sizeof names; i++)
+      n += (size_t)snprintf(names + n, sizeof names - n, "%s%s or %s", i ? ", " : "", bl_quantity_get((bl_quantity)i)->alias,
+                            bl_quantity_get((bl_quantity)i)->name);
+    return cli_usage("--quantity: '%s' is not a quantity (allowed: %s)", s, names);
+  }
+  *q = (qi->flags & BL_QTY_ACCEL) ? BL_QTY_ACC_FILTERED : qi->q;
   return 0;
 }
 
@@ -29,17 +35,14 @@ int cli_parse_quantity(const char *s, cli_quantity *q) {
 static int raw_is_filtered(const bl_spectrum *sp) {
   for (int r = 0; r < sp->n; r++) {
     const bl_spectrum_row *row = &sp->rows[r];
-    if (row->done && fabs(row->a.value - row->af.value) > 0.005 * fmax(row->a.value, row->af.value)) return 0;
+    double a = row->pk[BL_QTY_ACC].value, af = row->pk[BL_QTY_ACC_FILTERED].value;
+    if (row->done && fabs(a - af) > 0.005 * fmax(a, af)) return 0;
   }
   return 1;
 }
 
-double cli_row_value(const bl_spectrum_row *row, cli_quantity q) {
-  switch (q) {
-    case CLI_Q_DISP: return 1e3 * row->w.value;
-    case CLI_Q_REL: return 1e3 * row->wrel.value;
-    default: return row->af.value;
-  }
+double cli_row_value(const bl_spectrum_row *row, bl_quantity q) {
+  return bl_quantity_get(q)->plot_scale * row->pk[q].value;
 }
 
 int cli_markers(const cli_args *a, bl_res_basis *out) {
@@ -74,14 +77,16 @@ int cli_resonance_marks(const bl_resonance *res, double scale, double *x, char (
 }
 
 int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char *const *labels,
-                     int n, cli_quantity q, const bl_resonance *res, const char *png, int dumb, int kmh) {
+                     int n, bl_quantity q, const bl_resonance *res, const char *png, int dumb, int kmh) {
   if (!png && !dumb) return 0;
   if (!bl_gnuplot_available()) {
     fprintf(stderr, "ballast: gnuplot not found on PATH (install gnuplot-nox); no plot drawn\n");
     return CLI_FAIL;
   }
   double vs = kmh ? 3.6 : 1; /* speed axis unit */
-  int both = q == CLI_Q_ACC && n == 1; /* raw beside filtered */
+  const bl_quantity_info *qi = bl_quantity_get(q);
+  int accel = (qi->flags & BL_QTY_ACCEL) != 0;
+  int both = accel && n == 1; /* raw beside filtered */
   int same = both && raw_is_filtered(sp[0]);
   if (same) both = 0; /* one curve, said to be both */
   bl_series ser[16];
@@ -99,16 +104,16 @@ int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char
         const bl_spectrum_row *row = &sp[s]->rows[r];
         if (!row->done) continue;
         x[np] = vs * row->v;
-        y[np] = (both && pass == 0) ? row->a.value : cli_row_value(row, q);
+        y[np] = (both && pass == 0) ? cli_row_value(row, BL_QTY_ACC) : cli_row_value(row, q);
         np++;
       }
       if (same)
         snprintf(lab[k], sizeof lab[k], "raw = filtered %.1f Hz (within 0.5 %%: nothing above the cutoff)",
                  sp[s]->cutoff_Hz);
-      else if (q == CLI_Q_ACC && (both ? pass == 1 : 1))
+      else if (accel && (both ? pass == 1 : 1))
         snprintf(lab[k], sizeof lab[k], "%s%sfiltered %.1f Hz", both ? "" : labels[s],
                  both ? "" : ", ", sp[s]->cutoff_Hz);
-      else if (q == CLI_Q_ACC)
+      else if (accel)
         snprintf(lab[k], sizeof lab[k], "raw");
       else
         snprintf(lab[k], sizeof lab[k], "%s", labels[s]);
@@ -119,7 +124,8 @@ int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char
   char vml[BL_RES_SPEEDS][32], vkey[160];
   const char *vmlp[BL_RES_SPEEDS];
   int nvm = cli_resonance_marks(res, vs, vm, vml, vmlp, BL_RES_SPEEDS, vkey, sizeof vkey);
-  static const char *const ylabels[3] = {"max |w_b| [mm]", "max |a_b| [m/s^2]", "max |w_b,rel| [mm]"};
+  char ylabel[96];
+  snprintf(ylabel, sizeof ylabel, "max |%s| [%s]", qi->symbol, qi->plot_unit);
   /* the peak of all curves, marked with its value and speed */
   double px = NAN, py = -INFINITY;
   for (int s = 0; s < k; s++)
@@ -127,11 +133,10 @@ int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char
       if (ser[s].y[i] > py) py = ser[s].y[i], px = ser[s].x[i];
   char plab[96];
   const char *plabp[1] = {plab};
-  static const char *const units[3] = {"mm", "m/s^2", "mm"};
-  snprintf(plab, sizeof plab, "peak %.3g %s at %.4g %s", py, units[q], px, kmh ? "km/h" : "m/s");
-  bl_plot p = {.title = title, .xlabel = kmh ? "train speed v [km/h]" : "train speed v [m/s]", .ylabel = ylabels[q],
+  snprintf(plab, sizeof plab, "peak %.3g %s at %.4g %s", py, qi->plot_unit, px, kmh ? "km/h" : "m/s");
+  bl_plot p = {.title = title, .xlabel = kmh ? "train speed v [km/h]" : "train speed v [m/s]", .ylabel = ylabel,
                .nseries = k, .series = ser, .nvmarks = nvm, .vmarks = vm, .vmark_labels = vmlp,
-               .vmark_key = nvm > 0 ? vkey : NULL, .has_hline = q == CLI_Q_ACC, .hline = EN1990_ACC_LIMIT_BALLASTED,
+               .vmark_key = nvm > 0 ? vkey : NULL, .has_hline = accel, .hline = EN1990_ACC_LIMIT_BALLASTED,
                .hline_label = "EN 1990 A2 limit 3.5 m/s^2 (ballasted)",
                .key = k > 4 ? BL_KEY_BELOW_COLUMNS : BL_KEY_BELOW,
                .nmarks = isfinite(px) ? 1 : 0, .mark_x = &px, .mark_y = &py, .mark_labels = plabp};

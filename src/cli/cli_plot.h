@@ -17,8 +17,10 @@ int cli_markers(const cli_args *a, bl_res_basis *out);
  * on failure a warning and no markers (the plot is still drawn). */
 void cli_resonance(const bl_model *m, bl_approach ap, bl_res_basis b, bl_resonance *out);
 
-typedef enum { CLI_Q_DISP = 0, CLI_Q_ACC = 1, CLI_Q_REL = 2 } cli_quantity;
-int cli_parse_quantity(const char *s, cli_quantity *q);
+/* --quantity: a name or alias of the quantity table (response.h; NULL: disp).
+ * Accelerations plot the filtered one (the quantity EN 1990 A2 limits), with
+ * the raw one beside it for a single spectrum. */
+int cli_parse_quantity(const char *s, bl_quantity *q);
 
 /* Plot n spectra (labels[i] for the legend) of one quantity, with markers
  * at the resonance speeds of eq. (45), the peak marked with its value and,
@@ -26,15 +28,15 @@ int cli_parse_quantity(const char *s, cli_quantity *q);
  * as one curve when they coincide).  kmh: speed axis in km/h.  png: file name or NULL; dumb: text plot on stdout.  Returns 0 or
  * an exit status after printing one line. */
 int cli_plot_spectra(const char *title, const bl_spectrum *const *sp, const char *const *labels,
-                     int n, cli_quantity q, const bl_resonance *res, const char *png, int dumb, int kmh);
+                     int n, bl_quantity q, const bl_resonance *res, const char *png, int dumb, int kmh);
 /* Vertical markers at the resonance speeds v_i = d_c f1 / i of eq. (45),
  * i = 1..4, labelled "v3 = 56.1 m/s", x in the speed unit scale (1: m/s,
  * 3.6: km/h), and the legend entry naming f1 into key.  res may be NULL.
  * Returns the count (at most max). */
 int cli_resonance_marks(const bl_resonance *res, double scale, double *x, char (*text)[32], const char **labels,
                         int max, char *key, size_t keylen);
-/* The plotted value of a row: max |w_b| or |w_b,rel| in mm, the filtered
- * max |a_b| in m/s^2 (the quantity EN 1990 A2 limits). */
-double cli_row_value(const bl_spectrum_row *row, cli_quantity q);
+/* The plotted value of a row: plot_scale x the peak (max |w_b| or |w_b,rel|
+ * in mm, max |a_b| in m/s^2). */
+double cli_row_value(const bl_spectrum_row *row, bl_quantity q);
 
 #endif

@@ -145,12 +145,12 @@ int bl_cmd_converge(int argc, char **argv) {
       have_prev = 0;
       continue;
     }
-    printf("%-18s %13.5f", cases[i].label, 1e3 * row.w.value);
-    print_change(row.w.value, prev.w.value, have_prev);
-    printf(" %15.5f", row.a.value);
-    print_change(row.a.value, prev.a.value, have_prev);
-    printf(" %15.5f", row.af.value);
-    print_change(row.af.value, prev.af.value, have_prev);
+    printf("%-18s %13.5f", cases[i].label, 1e3 * row.pk[BL_QTY_DISP].value);
+    print_change(row.pk[BL_QTY_DISP].value, prev.pk[BL_QTY_DISP].value, have_prev);
+    printf(" %15.5f", row.pk[BL_QTY_ACC].value);
+    print_change(row.pk[BL_QTY_ACC].value, prev.pk[BL_QTY_ACC].value, have_prev);
+    printf(" %15.5f", row.pk[BL_QTY_ACC_FILTERED].value);
+    print_change(row.pk[BL_QTY_ACC_FILTERED].value, prev.pk[BL_QTY_ACC_FILTERED].value, have_prev);
     printf(" %8.2f\n", wall);
     fflush(stdout);
     prev = row;

@@ -168,8 +168,8 @@ int bl_cmd_history(int argc, char **argv) {
       rc = cli_fail(&err);
       goto out;
     }
-    fprintf(tf, "%10.4f %14.5f %10.4f %16.5f %16.5f %10.4f\n", h.x[i], 1e3 * row.w.value, row.w.t,
-           row.a.value, row.af.value, row.af.t);
+    fprintf(tf, "%10.4f %14.5f %10.4f %16.5f %16.5f %10.4f\n", h.x[i], 1e3 * row.pk[BL_QTY_DISP].value, row.pk[BL_QTY_DISP].t,
+           row.pk[BL_QTY_ACC].value, row.pk[BL_QTY_ACC_FILTERED].value, row.pk[BL_QTY_ACC_FILTERED].t);
   }
   char fname[48];
   bl_response_filter_name(&cm.m, requested, rule, fname, sizeof fname);

@@ -82,7 +82,7 @@ static int parse_fractiles(const char *spec, double *p, int *n) {
 }
 
 /* Statistics of the speeds whose seeds all finished (all of them unless
- * the run was interrupted).  st: nspeeds * BL_MC_NQ. */
+ * the run was interrupted).  st: nspeeds * BL_QTY_N. */
 static int speed_stats(const bl_mc_result *r, const double *frac, int nfrac, bl_mc_stat *st,
                        int *complete, bl_error *err) {
   double *x = malloc(2 * (size_t)r->nseeds * sizeof *x);
@@ -91,11 +91,11 @@ static int speed_stats(const bl_mc_result *r, const double *frac, int nfrac, bl_
   for (int v = 0; v < r->nspeeds && !rc; v++) {
     complete[v] = 1;
     for (int k = 0; k < r->nseeds; k++) complete[v] &= r->rows[(long)k * r->nspeeds + v].done;
-    for (int q = 0; q < BL_MC_NQ && complete[v] && !rc; q++) {
+    for (int q = 0; q < BL_QTY_N && complete[v] && !rc; q++) {
       for (int k = 0; k < r->nseeds; k++)
-        x[k] = bl_mc_row_value(&r->rows[(long)k * r->nspeeds + v], q);
-      rc = bl_mc_sample_stats(x, r->nseeds, frac, nfrac, x + r->nseeds, &st[v * BL_MC_NQ + q], err);
-      if (rc) bl_error_prefix(err, "v = %g m/s, %s: ", r->rows[v].v, bl_mc_quantity_name(q));
+        x[k] = r->rows[(long)k * r->nspeeds + v].pk[q].value;
+      rc = bl_mc_sample_stats(x, r->nseeds, frac, nfrac, x + r->nseeds, &st[v * BL_QTY_N + q], err);
+      if (rc) bl_error_prefix(err, "v = %g m/s, %s: ", r->rows[v].v, bl_quantity_get((bl_quantity)q)->name);
     }
   }
   free(x);
@@ -125,7 +125,7 @@ static void print_table(const bl_mc_result *r, const bl_mc_stat *st, const int *
   printf(" %9s\n", "max af");
   for (int v = 0; v < r->nspeeds; v++) {
     if (!complete[v]) continue;
-    const bl_mc_stat *w = &st[v * BL_MC_NQ + BL_MC_W], *af = &st[v * BL_MC_NQ + BL_MC_AF];
+    const bl_mc_stat *w = &st[v * BL_QTY_N + BL_QTY_DISP], *af = &st[v * BL_QTY_N + BL_QTY_ACC_FILTERED];
     printf("%8.2f %9.4f %9.4f", (kmh ? 3.6 : 1) * r->rows[v].v, 1e3 * w->mean, 1e3 * w->std);
     for (int k = 0; k < r->nfrac; k++) printf(" %9.4f", 1e3 * w->q[k]);
     printf(" %9.4f %9.4f %9.4f", 1e3 * w->max, af->mean, af->std);
@@ -147,11 +147,11 @@ static void print_summary(FILE *f, const bl_mc_result *r, const bl_mc_stat *st, 
   for (int v = 0; v < r->nspeeds; v++) {
     if (!complete[v]) continue;
     ndone++;
-    if (vw < 0 || st[v * BL_MC_NQ + BL_MC_W].q[k] > st[vw * BL_MC_NQ + BL_MC_W].q[k]) vw = v;
-    if (va < 0 || st[v * BL_MC_NQ + BL_MC_AF].q[k] > st[va * BL_MC_NQ + BL_MC_AF].q[k]) va = v;
+    if (vw < 0 || st[v * BL_QTY_N + BL_QTY_DISP].q[k] > st[vw * BL_QTY_N + BL_QTY_DISP].q[k]) vw = v;
+    if (va < 0 || st[v * BL_QTY_N + BL_QTY_ACC_FILTERED].q[k] > st[va * BL_QTY_N + BL_QTY_ACC_FILTERED].q[k]) va = v;
   }
   if (vw < 0 || r->nfrac == 0) return;
-  double w = st[vw * BL_MC_NQ + BL_MC_W].q[k], a = st[va * BL_MC_NQ + BL_MC_AF].q[k];
+  double w = st[vw * BL_QTY_N + BL_QTY_DISP].q[k], a = st[va * BL_QTY_N + BL_QTY_ACC_FILTERED].q[k];
   double p = r->fractiles_pct[k], v1 = r->rows[vw].v, v2 = r->rows[va].v;
   char t1[64], t2[64];
   cli_speed_text(t1, sizeof t1, v1, kmh);
@@ -176,7 +176,7 @@ static void warn_fractiles(const double *frac, int nfrac, int nseeds) {
 /* Envelope band min..max over the seeds around the mean, and one line per
  * fractile. */
 static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat *st,
-                     const int *complete, cli_quantity cq, const bl_spectrum *smooth, const bl_resonance *res,
+                     const int *complete, bl_quantity q, const bl_spectrum *smooth, const bl_resonance *res,
                      const char *png, int dumb, int kmh) {
   if (!png && !dumb) return 0;
   double vs = kmh ? 3.6 : 1; /* speed axis unit */
@@ -184,8 +184,8 @@ static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat 
     fprintf(stderr, "ballast: gnuplot not found on PATH (install gnuplot-nox); no plot drawn\n");
     return CLI_FAIL;
   }
-  int q = cq == CLI_Q_DISP ? BL_MC_W : cq == CLI_Q_REL ? BL_MC_WREL : BL_MC_AF;
-  double scale = q == BL_MC_AF ? 1.0 : 1e3;
+  const bl_quantity_info *qi = bl_quantity_get(q);
+  double scale = qi->plot_scale;
   int n = r->nspeeds, ns = 1 + r->nfrac;
   double *buf = malloc((size_t)(6 + r->nfrac) * (size_t)n * sizeof *buf);
   if (!buf) return cli_usage("plot: out of memory");
@@ -193,7 +193,7 @@ static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat 
   int m = 0;
   for (int v = 0; v < n; v++) {
     if (!complete[v]) continue;
-    const bl_mc_stat *s = &st[v * BL_MC_NQ + q];
+    const bl_mc_stat *s = &st[v * BL_QTY_N + q];
     x[m] = vs * r->rows[v].v;
     mean[m] = scale * s->mean;
     lo[m] = scale * s->min;
@@ -217,7 +217,7 @@ static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat 
       const bl_spectrum_row *row = &smooth->rows[v];
       if (!row->done) continue;
       sx[k] = vs * row->v;
-      sy[k] = scale * (q == BL_MC_W ? row->w.value : q == BL_MC_WREL ? row->wrel.value : row->af.value);
+      sy[k] = cli_row_value(row, q);
       k++;
     }
     snprintf(lab[ns], sizeof lab[ns], "smooth track (irregularity.kind = none)");
@@ -230,12 +230,12 @@ static int plot_band(const char *title, const bl_mc_result *r, const bl_mc_stat 
   const char *vmlp[BL_RES_SPEEDS];
   int nvm = cli_resonance_marks(res, vs, vm, vml, vmlp, BL_RES_SPEEDS, vkey, sizeof vkey);
   char ylabel[96];
-  if (q == BL_MC_AF)
-    snprintf(ylabel, sizeof ylabel, "max |a_b| filtered %.1f Hz [m/s^2]", r->sets[0].cutoff_Hz);
+  if (qi->flags & BL_QTY_FILTERED)
+    snprintf(ylabel, sizeof ylabel, "max |%s| filtered %.1f Hz [%s]", qi->symbol, r->sets[0].cutoff_Hz, qi->plot_unit);
   else
-    snprintf(ylabel, sizeof ylabel, "%s [mm]", q == BL_MC_W ? "max |w_b|" : "max |w_b,rel|");
+    snprintf(ylabel, sizeof ylabel, "max |%s| [%s]", qi->symbol, qi->plot_unit);
   bl_plot p = {.title = title, .xlabel = kmh ? "train speed v [km/h]" : "train speed v [m/s]", .ylabel = ylabel, .nseries = ns,
-               .series = ser, .has_hline = q == BL_MC_AF, .hline = 3.5,
+               .series = ser, .has_hline = (qi->flags & BL_QTY_ACCEL) != 0, .hline = 3.5,
                .hline_label = "EN 1990 A2 limit 3.5 m/s^2 (ballasted)", .nvmarks = nvm, .vmarks = vm,
                .vmark_labels = vmlp, .vmark_key = nvm > 0 ? vkey : NULL};
   bl_error err;
@@ -256,7 +256,7 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
   int nfrac = 0;
   if ((rc = cli_parse_seeds(cli_str(&a, "seeds"), &s0, &s1))) return rc;
   if ((rc = parse_fractiles(cli_str(&a, "fractiles"), frac, &nfrac))) return rc;
-  cli_quantity cq;
+  bl_quantity cq;
   if ((rc = cli_parse_quantity(cli_str(&a, "quantity"), &cq))) return rc;
   bl_res_basis markers;
   if ((rc = cli_markers(&a, &markers))) return rc;
@@ -308,7 +308,7 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
 
   int nseeds = (int)(s1 - s0 + 1);
   seeds = malloc((size_t)nseeds * sizeof *seeds);
-  st = calloc((size_t)nspeeds * BL_MC_NQ, sizeof *st);
+  st = calloc((size_t)nspeeds * BL_QTY_N, sizeof *st);
   complete = calloc((size_t)nspeeds, sizeof *complete);
   if (!seeds || !st || !complete) {
     fprintf(stderr, "ballast: out of memory for %d seeds\n", nseeds);
@@ -361,11 +361,9 @@ int bl_cmd_spectrum_seeds(int argc, char **argv) {
   const char *solver = bl_approach_title(cm.m.solver.approach);
   if (!csv && !per && !png && !dumb && !out_status) print_table(&r, st, complete, solver, unit.kmh);
   if ((png || dumb) && !out_status) {
-    static const char *const qname[3] = {"displacement", "filtered acceleration",
-                                         "relative displacement"};
     char title[700];
     snprintf(title, sizeof title, "%s: %s over seeds %" PRIu64 "..%" PRIu64 ", %s", cm.name,
-             qname[cq], s0, s1, solver); /* "Approach 2", as the other plots */
+             bl_quantity_get(cq)->words, s0, s1, solver); /* "Approach 2", as the other plots */
     /* the smooth-track spectrum and the resonance speeds for reference */
     bl_spectrum smooth;
     memset(&smooth, 0, sizeof smooth);

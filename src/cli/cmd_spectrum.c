@@ -87,8 +87,8 @@ static void print_table(const bl_spectrum *sp, const char *label, int kmh) {
   for (int r = 0; r < sp->n; r++) {
     const bl_spectrum_row *row = &sp->rows[r];
     if (!row->done) continue;
-    printf("%8.2f %12.4f %9.3f %14.4f %14.4f %9.3f %12.4f\n", (kmh ? 3.6 : 1) * row->v, 1e3 * row->w.value,
-           row->w.x, row->a.value, row->af.value, row->af.x, 1e3 * row->wrel.value);
+    printf("%8.2f %12.4f %9.3f %14.4f %14.4f %9.3f %12.4f\n", (kmh ? 3.6 : 1) * row->v, 1e3 * row->pk[BL_QTY_DISP].value,
+           row->pk[BL_QTY_DISP].x, row->pk[BL_QTY_ACC].value, row->pk[BL_QTY_ACC_FILTERED].value, row->pk[BL_QTY_ACC_FILTERED].x, 1e3 * row->pk[BL_QTY_REL].value);
   }
 }
 
@@ -102,8 +102,8 @@ static void print_summary(FILE *f, const bl_spectrum *sp, const char *label, int
   for (int r = 0; r < sp->n; r++) {
     const bl_spectrum_row *row = &sp->rows[r];
     if (!row->done) continue;
-    if (!pw || row->w.value > pw->w.value) pw = row;
-    if (!pa || row->af.value > pa->af.value) pa = row;
+    if (!pw || row->pk[BL_QTY_DISP].value > pw->pk[BL_QTY_DISP].value) pw = row;
+    if (!pa || row->pk[BL_QTY_ACC_FILTERED].value > pa->pk[BL_QTY_ACC_FILTERED].value) pa = row;
   }
   if (!pw) return;
   char vw[64], va[64];
@@ -111,8 +111,8 @@ static void print_summary(FILE *f, const bl_spectrum *sp, const char *label, int
   cli_speed_text(va, sizeof va, pa->v, kmh);
   fprintf(f, "summary (%s): max|w_b| %.3f mm at %s; max|a_b| filtered %.3f m/s^2 at %s: %s the %.1f m/s^2 "
              "limit of EN 1990 A2 (ballasted)%s\n",
-          label, 1e3 * pw->w.value, vw, pa->af.value, va,
-          pa->af.value > ACC_LIMIT ? "EXCEEDS" : "below", ACC_LIMIT,
+          label, 1e3 * pw->pk[BL_QTY_DISP].value, vw, pa->pk[BL_QTY_ACC_FILTERED].value, va,
+          pa->pk[BL_QTY_ACC_FILTERED].value > ACC_LIMIT ? "EXCEEDS" : "below", ACC_LIMIT,
           sp->ndone < sp->n ? " [partial spectrum]" : "");
 }
 
@@ -209,7 +209,7 @@ int bl_cmd_spectrum(int argc, char **argv) {
   if (cli_str(&a, "per-seed")) return cli_usage("--per-seed needs --seeds A:B");
 
   /* options that need no model first, so usage errors come before loading */
-  cli_quantity q;
+  bl_quantity q;
   if ((rc = cli_parse_quantity(cli_str(&a, "quantity"), &q))) return rc;
   bl_res_basis markers;
   if ((rc = cli_markers(&a, &markers))) return rc;
@@ -446,13 +446,13 @@ int bl_cmd_spectrum(int argc, char **argv) {
         res.n = 0;
       }
     }
-    static const char *const qname[3] = {"displacement", "acceleration", "relative displacement"};
+    const char *qname = bl_quantity_get(q)->words;
     char title[640];
     if (vary)
-      snprintf(title, sizeof title, "%s: %s spectrum, %s, %s varied", cm.name, qname[q], bl_approach_title(app[0]),
+      snprintf(title, sizeof title, "%s: %s spectrum, %s, %s varied", cm.name, qname, bl_approach_title(app[0]),
                vs.p->path);
     else
-      snprintf(title, sizeof title, "%s: %s spectrum%s%s", cm.name, qname[q], nrun == 1 ? ", " : "",
+      snprintf(title, sizeof title, "%s: %s spectrum%s%s", cm.name, qname, nrun == 1 ? ", " : "",
                nrun == 1 ? bl_approach_title(app[0]) : "");
     cli_writeout_begin();
     int prc = cli_writeout_end(cli_plot_spectra(title, sps, labp, nrun, q, &res, png, dumb, kmh));

@@ -49,8 +49,11 @@ fail:
   return rc;
 }
 
-static void peak_header(FILE *f, const char *name, const char *unit) {
-  fprintf(f, ",max|%s| [%s],x(max|%s|) [m],t(max|%s|) [s]", name, unit, name, name);
+static void peak_header(FILE *f, bl_quantity q, const char *filter_name) {
+  char lab[96];
+  bl_quantity_label(q, filter_name, lab, sizeof lab);
+  const char *unit = bl_quantity_get(q)->unit;
+  fprintf(f, ",%s [%s],x(%s) [m],t(%s) [s]", lab, unit, lab, lab);
 }
 
 static int peak_row(FILE *f, const bl_peak *p, double v, bl_error *err) {
@@ -69,23 +72,19 @@ int bl_write_spectrum_kx_csv(const char *path, const bl_spectrum *sp, const bl_k
   int rc = bl_afile_open(&a, path, err);
   if (rc) return rc;
   FILE *f = a.f;
-  char filt[64], name[48];
-  snprintf(filt, sizeof filt, "a_b| %s", bl_filter_name_or(sp->filtered, sp->cutoff_Hz, name, sizeof name));
+  char name[48];
+  /* the cutoff sits inside the filtered column's name so it cannot be lost */
+  const char *filt = bl_filter_name_or(sp->filtered, sp->cutoff_Hz, name, sizeof name);
   fputs("v [m/s]", f);
-  peak_header(f, "w_b", "m");
-  peak_header(f, "a_b", "m/s^2");
-  /* the cutoff sits inside the column name so it cannot be lost */
-  fprintf(f, ",max|%s [m/s^2],x(max|%s) [m],t(max|%s) [s]", filt, filt, filt);
-  peak_header(f, "w_rel", "m");
+  for (int q = 0; q < BL_QTY_N; q++) peak_header(f, (bl_quantity)q, filt);
   if (ks) fputs(",kx [N/m^2],cx [N s/m^2],kx iterations,kx converged", f);
   fputc('\n', f);
   for (int r = 0; r < sp->n; r++) {
     const bl_spectrum_row *row = &sp->rows[r];
     if (!row->done) continue;
     fprintf(f, "%.12g", row->v);
-    if ((rc = peak_row(f, &row->w, row->v, err)) || (rc = peak_row(f, &row->a, row->v, err)) ||
-        (rc = peak_row(f, &row->af, row->v, err)) || (rc = peak_row(f, &row->wrel, row->v, err)))
-      goto fail;
+    for (int q = 0; q < BL_QTY_N; q++)
+      if ((rc = peak_row(f, &row->pk[q], row->v, err))) goto fail;
     if (ks && r < ks->n) { /* cx: an empty field when the regression gives none */
       fprintf(f, ",%.12g,", ks->kx[r]);
       if (isfinite(ks->cx[r])) fprintf(f, "%.12g", ks->cx[r]);
@@ -131,11 +130,11 @@ int bl_write_spectra_csv(const char *path, const bl_spectrum *const *sp, const c
         fputs(",,,,", f);
         continue;
       }
-      if (!isfinite(row->w.value) || !isfinite(row->a.value) || !isfinite(row->af.value) || !isfinite(row->wrel.value)) {
+      if (!isfinite(row->pk[BL_QTY_DISP].value) || !isfinite(row->pk[BL_QTY_ACC].value) || !isfinite(row->pk[BL_QTY_ACC_FILTERED].value) || !isfinite(row->pk[BL_QTY_REL].value)) {
         rc = bl_error_set(err, BL_ENUM, "non-finite peak at v = %.6g m/s; nothing written", row->v);
         goto fail;
       }
-      fprintf(f, ",%.12g,%.12g,%.12g,%.12g", row->w.value, row->a.value, row->af.value, row->wrel.value);
+      fprintf(f, ",%.12g,%.12g,%.12g,%.12g", row->pk[BL_QTY_DISP].value, row->pk[BL_QTY_ACC].value, row->pk[BL_QTY_ACC_FILTERED].value, row->pk[BL_QTY_REL].value);
     }
     fputc('\n', f);
   }

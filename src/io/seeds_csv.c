@@ -12,14 +12,7 @@
 
 static void quantity_label(int q, const bl_mc_setinfo *set, char *buf, size_t len) {
   char filt[48];
-  switch (q) {
-    case BL_MC_W: snprintf(buf, len, "max|w_b|"); break;
-    case BL_MC_A: snprintf(buf, len, "max|a_b|"); break;
-    case BL_MC_AF:
-      snprintf(buf, len, "max|a_b| %s", bl_filter_name_or(set->filtered, set->cutoff_Hz, filt, sizeof filt));
-      break;
-    default: snprintf(buf, len, "max|w_rel|"); break;
-  }
+  bl_quantity_label((bl_quantity)q, bl_filter_name_or(set->filtered, set->cutoff_Hz, filt, sizeof filt), buf, len);
 }
 
 int bl_write_seeds_stats_csv(const char *path, const bl_mc_result *r, const bl_mc_stat *st,
@@ -29,9 +22,9 @@ int bl_write_seeds_stats_csv(const char *path, const bl_mc_result *r, const bl_m
   if (rc) return rc;
   FILE *f = a.f;
   fputs("v [m/s]", f);
-  for (int q = 0; q < BL_MC_NQ; q++) {
+  for (int q = 0; q < BL_QTY_N; q++) {
     char name[64];
-    const char *u = bl_mc_quantity_unit(q);
+    const char *u = bl_quantity_get((bl_quantity)q)->unit;
     quantity_label(q, &r->sets[0], name, sizeof name);
     fprintf(f, ",mean(%s) [%s],std(%s) [%s]", name, u, name, u);
     for (int k = 0; k < r->nfrac; k++) fprintf(f, ",p%g(%s) [%s]", r->fractiles_pct[k], name, u);
@@ -41,8 +34,8 @@ int bl_write_seeds_stats_csv(const char *path, const bl_mc_result *r, const bl_m
   for (int v = 0; v < r->nspeeds; v++) {
     if (!complete[v]) continue;
     fprintf(f, "%.12g", r->rows[v].v);
-    for (int q = 0; q < BL_MC_NQ; q++) {
-      const bl_mc_stat *s = &st[v * BL_MC_NQ + q];
+    for (int q = 0; q < BL_QTY_N; q++) {
+      const bl_mc_stat *s = &st[v * BL_QTY_N + q];
       fprintf(f, ",%.12g,%.12g", s->mean, s->std);
       for (int k = 0; k < r->nfrac; k++) fprintf(f, ",%.12g", s->q[k]);
       fprintf(f, ",%.12g,%.12g", s->min, s->max);
@@ -63,10 +56,10 @@ int bl_write_seeds_per_seed_csv(const char *path, const bl_mc_result *r, const u
   if (rc) return rc;
   FILE *f = a.f;
   fputs("seed,v [m/s]", f);
-  for (int q = 0; q < BL_MC_NQ; q++) {
+  for (int q = 0; q < BL_QTY_N; q++) {
     char name[64];
     quantity_label(q, &r->sets[0], name, sizeof name);
-    peak_header(f, name, bl_mc_quantity_unit(q));
+    peak_header(f, name, bl_quantity_get((bl_quantity)q)->unit);
   }
   fputc('\n', f);
   for (int k = 0; k < r->nseeds; k++) {
@@ -74,15 +67,15 @@ int bl_write_seeds_per_seed_csv(const char *path, const bl_mc_result *r, const u
     for (int v = 0; v < r->nspeeds; v++) {
       const bl_spectrum_row *row = &rows[v];
       if (!row->done) continue;
-      const bl_peak *pk[BL_MC_NQ] = {&row->w, &row->a, &row->af, &row->wrel};
-      for (int q = 0; q < BL_MC_NQ; q++)
-        if (!isfinite(pk[q]->value) || !isfinite(pk[q]->x) || !isfinite(pk[q]->t)) {
+      const bl_peak *pk = row->pk;
+      for (int q = 0; q < BL_QTY_N; q++)
+        if (!isfinite(pk[q].value) || !isfinite(pk[q].x) || !isfinite(pk[q].t)) {
           bl_afile_abort(&a);
           return bl_error_set(err, BL_ENUM, "%s: non-finite peak for seed %" PRIu64
                               " at v = %g m/s; nothing written", path, seeds[k], row->v);
         }
       fprintf(f, "%" PRIu64 ",%.12g", seeds[k], row->v);
-      for (int q = 0; q < BL_MC_NQ; q++) fprintf(f, ",%.12g,%.12g,%.12g", pk[q]->value, pk[q]->x, pk[q]->t);
+      for (int q = 0; q < BL_QTY_N; q++) fprintf(f, ",%.12g,%.12g,%.12g", pk[q].value, pk[q].x, pk[q].t);
       fputc('\n', f);
     }
   }

@@ -49,19 +49,20 @@ int bl_write_history_json(const char *path, const bl_history *h, const bl_run_in
     }
     bl_json_obj(&j, NULL);
     bl_json_num(&j, "x_m", h->x[i]);
-    bl_json_num(&j, "max_abs_w_m", row.w.value);
-    bl_json_num(&j, "t_max_abs_w_s", row.w.t);
-    bl_json_num(&j, "max_abs_a_mps2", row.a.value);
-    bl_json_num(&j, "t_max_abs_a_s", row.a.t);
-    bl_json_num(&j, "max_abs_a_filtered_mps2", row.af.value);
-    bl_json_num(&j, "t_max_abs_a_filtered_s", row.af.t);
+    bl_json_num(&j, "max_abs_w_m", row.pk[BL_QTY_DISP].value);
+    bl_json_num(&j, "t_max_abs_w_s", row.pk[BL_QTY_DISP].t);
+    bl_json_num(&j, "max_abs_a_mps2", row.pk[BL_QTY_ACC].value);
+    bl_json_num(&j, "t_max_abs_a_s", row.pk[BL_QTY_ACC].t);
+    bl_json_num(&j, "max_abs_a_filtered_mps2", row.pk[BL_QTY_ACC_FILTERED].value);
+    bl_json_num(&j, "t_max_abs_a_filtered_s", row.pk[BL_QTY_ACC_FILTERED].t);
     bl_json_end(&j);
   }
   bl_json_end(&j);
   bl_json_obj(&j, "max");
-  json_peak(&j, "w_b", &all.w, "value_m");
-  json_peak(&j, "a_b", &all.a, "value_mps2");
-  json_peak(&j, "a_b_filtered", &all.af, "value_mps2");
+  for (int q = 0; q < BL_QTY_N; q++) { /* a history's maxima: the quantities of one point */
+    const bl_quantity_info *qi = bl_quantity_get((bl_quantity)q);
+    if (!(qi->flags & BL_QTY_SPAN)) json_peak(&j, qi->json_key, &all.pk[q], qi->json_value);
+  }
   bl_json_end(&j);
   bl_json_obj(&j, "axles");
   bl_json_int(&j, "n", h->naxles);
@@ -92,29 +93,23 @@ int bl_write_spectrum_json(const char *path, const bl_spectrum *sp, bl_error *er
   bl_json_int(&j, "speeds", sp->n);
   bl_json_int(&j, "speeds_done", sp->ndone);
   /* overall maxima over the computed speeds */
-  int best[4] = {-1, -1, -1, -1};
+  int best[BL_QTY_N];
+  for (int q = 0; q < BL_QTY_N; q++) best[q] = -1;
   for (int r = 0; r < sp->n; r++) {
     const bl_spectrum_row *row = &sp->rows[r];
     if (!row->done) continue;
-    const bl_peak *pk[4] = {&row->w, &row->a, &row->af, &row->wrel};
-    for (int q = 0; q < 4; q++) {
-      if (best[q] < 0) { best[q] = r; continue; }
-      const bl_spectrum_row *b = &sp->rows[best[q]];
-      const bl_peak *bp[4] = {&b->w, &b->a, &b->af, &b->wrel};
-      if (pk[q]->value > bp[q]->value) best[q] = r;
-    }
+    for (int q = 0; q < BL_QTY_N; q++)
+      if (best[q] < 0 || row->pk[q].value > sp->rows[best[q]].pk[q].value) best[q] = r;
   }
-  static const char *const names[4] = {"w_b", "a_b", "a_b_filtered", "w_rel"};
-  static const char *const units[4] = {"value_m", "value_mps2", "value_mps2", "value_m"};
   bl_json_obj(&j, "max");
-  for (int q = 0; q < 4 && best[0] >= 0; q++) {
+  for (int q = 0; q < BL_QTY_N && best[0] >= 0; q++) {
+    const bl_quantity_info *qi = bl_quantity_get((bl_quantity)q);
     const bl_spectrum_row *b = &sp->rows[best[q]];
-    const bl_peak *bp[4] = {&b->w, &b->a, &b->af, &b->wrel};
-    bl_json_obj(&j, names[q]);
-    bl_json_num(&j, units[q], bp[q]->value);
+    bl_json_obj(&j, qi->json_key);
+    bl_json_num(&j, qi->json_value, b->pk[q].value);
     bl_json_num(&j, "v_mps", b->v);
-    bl_json_num(&j, "x_m", bp[q]->x);
-    bl_json_num(&j, "t_s", bp[q]->t);
+    bl_json_num(&j, "x_m", b->pk[q].x);
+    bl_json_num(&j, "t_s", b->pk[q].t);
     bl_json_end(&j);
   }
   bl_json_end(&j);
@@ -124,10 +119,10 @@ int bl_write_spectrum_json(const char *path, const bl_spectrum *sp, bl_error *er
     if (!row->done) continue;
     bl_json_obj(&j, NULL);
     bl_json_num(&j, "v_mps", row->v);
-    json_peak(&j, "w_b", &row->w, "value_m");
-    json_peak(&j, "a_b", &row->a, "value_mps2");
-    json_peak(&j, "a_b_filtered", &row->af, "value_mps2");
-    json_peak(&j, "w_rel", &row->wrel, "value_m");
+    for (int q = 0; q < BL_QTY_N; q++) {
+      const bl_quantity_info *qi = bl_quantity_get((bl_quantity)q);
+      json_peak(&j, qi->json_key, &row->pk[q], qi->json_value);
+    }
     bl_json_end(&j);
   }
   bl_json_end(&j);

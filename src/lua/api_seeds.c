@@ -113,13 +113,12 @@ static int api_spectrum_seeds(lua_State *L) {
   for (int f = 0; f < nfrac; f++) lua_pushnumber(L, fr[f]), lua_rawseti(L, -2, f + 1);
   lua_setfield(L, -2, "fractiles");
   lua_createtable(L, n, 0);
-  static const char *const qn[BL_MC_NQ] = {"w", "a", "af", "wrel"};
   for (int v = 0; v < n; v++) {
     lua_createtable(L, 0, 5);
     lua_pushnumber(L, speeds[v]), lua_setfield(L, -2, "v");
-    for (int q = 0; q < BL_MC_NQ; q++) {
+    for (int q = 0; q < BL_QTY_N; q++) {
       push_stat(L, bl_mc_stat_at(&r, 0, v, q), nfrac);
-      lua_setfield(L, -2, qn[q]);
+      lua_setfield(L, -2, bl_quantity_get((bl_quantity)q)->name);
     }
     lua_rawseti(L, -2, v + 1);
   }

@@ -52,13 +52,10 @@ static int spectrum_rows(lua_State *L) {
   for (int r = 0; r < as->sp.n; r++) {
     const bl_spectrum_row *row = &as->sp.rows[r];
     if (!row->done) continue;
-    lua_createtable(L, 0, 13);
+    lua_createtable(L, 0, 1 + 3 * BL_QTY_N);
     lua_pushnumber(L, row->v);
     lua_setfield(L, -2, "v");
-    push_peak_fields(L, "w", &row->w);
-    push_peak_fields(L, "a", &row->a);
-    push_peak_fields(L, "af", &row->af);
-    push_peak_fields(L, "wrel", &row->wrel);
+    for (int q = 0; q < BL_QTY_N; q++) push_peak_fields(L, bl_quantity_get((bl_quantity)q)->name, &row->pk[q]);
     lua_rawseti(L, -2, ++k);
   }
   return 1;

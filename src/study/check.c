@@ -264,7 +264,7 @@ static int run_interaction(const bl_model *mt, const bl_check_opts *o, bl_check_
       for (int i = 0; i < t->nspeeds; i++) {
         const bl_check_speed *c = &t0->rows[i];
         st.rows[i].v = c->v, st.rows[i].done = c->done && c->v == v[i];
-        st.rows[i].w = (bl_peak){c->w, c->x_w, NAN}, st.rows[i].af = (bl_peak){c->a, c->x_a, NAN};
+        st.rows[i].pk[BL_QTY_DISP] = (bl_peak){c->w, c->x_w, NAN}, st.rows[i].pk[BL_QTY_ACC_FILTERED] = (bl_peak){c->a, c->x_a, NAN};
       }
     }
     rc = bl_spectrum_run_kx(mt, o->solver, o->kx_rule, v, t->nspeeds, &so, start, &sp, &ks, err);
@@ -272,7 +272,7 @@ static int run_interaction(const bl_model *mt, const bl_check_opts *o, bl_check_
     for (int i = 0; i < sp.n && i < t->nspeeds; i++) {
       const bl_spectrum_row *row = &sp.rows[i];
       if (!row->done) continue;
-      t->rows[i] = (bl_check_speed){row->v, row->w.value, row->w.x, row->af.value, row->af.x,
+      t->rows[i] = (bl_check_speed){row->v, row->pk[BL_QTY_DISP].value, row->pk[BL_QTY_DISP].x, row->pk[BL_QTY_ACC_FILTERED].value, row->pk[BL_QTY_ACC_FILTERED].x,
                                     ks.kx[i], ks.cx[i], ks.converged[i] ? ks.iter[i] : -1, 1};
     }
     pg->base += sp.ndone;
@@ -284,7 +284,7 @@ static int run_interaction(const bl_model *mt, const bl_check_opts *o, bl_check_
     for (int i = 0; i < sp.n && i < t->nspeeds; i++) {
       const bl_spectrum_row *row = &sp.rows[i];
       if (!row->done) continue;
-      t->rows[i] = (bl_check_speed){row->v, row->w.value, row->w.x, row->af.value, row->af.x, NAN, NAN, 0, 1};
+      t->rows[i] = (bl_check_speed){row->v, row->pk[BL_QTY_DISP].value, row->pk[BL_QTY_DISP].x, row->pk[BL_QTY_ACC_FILTERED].value, row->pk[BL_QTY_ACC_FILTERED].x, NAN, NAN, 0, 1};
     }
     pg->base += sp.ndone;
     bl_spectrum_free(&sp);
@@ -304,7 +304,7 @@ static int run_interaction(const bl_model *mt, const bl_check_opts *o, bl_check_
       for (int k = 0; k < o->nseeds; k++) {
         const bl_spectrum_row *row = &res.rows[(long)k * t->nspeeds + i];
         all &= row->done;
-        wv[k] = row->w.value, av[k] = row->af.value;
+        wv[k] = row->pk[BL_QTY_DISP].value, av[k] = row->pk[BL_QTY_ACC_FILTERED].value;
       }
       if (!all) continue;
       qsort(wv, (size_t)o->nseeds, sizeof *wv, cmp_double);

@@ -37,7 +37,7 @@ static int eval_at(const evaluator *ev, double v, double *w, double *a, bl_error
   }
   bl_spectrum sp;
   int rc = bl_spectrum_run(ev->solver, &v, 1, &ev->so, &sp, err);
-  if (!rc && sp.n == 1 && sp.rows[0].done) *w = sp.rows[0].w.value, *a = sp.rows[0].af.value;
+  if (!rc && sp.n == 1 && sp.rows[0].done) *w = sp.rows[0].pk[BL_QTY_DISP].value, *a = sp.rows[0].pk[BL_QTY_ACC_FILTERED].value;
   else if (!rc) rc = bl_error_set(err, BL_ENUM, "refinement at %g m/s: no result", v);
   bl_spectrum_free(&sp);
   return rc;

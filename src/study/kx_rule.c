@@ -141,7 +141,7 @@ int bl_spectrum_run_kx(const bl_model *m, bl_approach a, const bl_kx_rule *r, co
     rci = bl_model_copy(&mk, m, &e);
     while (!rci) {
       double kn, cn;
-      if ((rci = bl_kx_rule_eval(r, row.w.value, &kn, &cn, &e))) break;
+      if ((rci = bl_kx_rule_eval(r, row.pk[BL_QTY_DISP].value, &kn, &cn, &e))) break;
       if (fabs(kn - kx) < BL_KX_RULE_TOL * fabs(kx)) {
         conv = 1;
         break;

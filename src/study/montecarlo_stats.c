@@ -13,22 +13,6 @@
 
 #include "ballast/montecarlo.h"
 
-static const char *const qnames[BL_MC_NQ] = {"w", "a", "af", "wrel"};
-static const char *const qunits[BL_MC_NQ] = {"m", "m/s^2", "m/s^2", "m"};
-
-const char *bl_mc_quantity_name(int q) { return q >= 0 && q < BL_MC_NQ ? qnames[q] : "?"; }
-const char *bl_mc_quantity_unit(int q) { return q >= 0 && q < BL_MC_NQ ? qunits[q] : "?"; }
-
-double bl_mc_row_value(const bl_spectrum_row *row, int q) {
-  switch (q) {
-    case BL_MC_W: return row->w.value;
-    case BL_MC_A: return row->a.value;
-    case BL_MC_AF: return row->af.value;
-    case BL_MC_WREL: return row->wrel.value;
-    default: return NAN;
-  }
-}
-
 int bl_mc_fractile_seeds_needed(double fractile_pct) {
   const double p = fractile_pct / 100;
   if (!(p > 0.5 && p < 1)) return 0;
@@ -101,7 +85,7 @@ int bl_mc_compute_stats(bl_mc_result *r, const double *fractiles_pct, int nfrac,
   for (long i = 0; i < total; i++)
     if (!r->rows[i].done)
       return bl_error_set(err, BL_EINVAL, "statistics asked for with work item %ld not computed", i);
-  size_t ns = (size_t)r->nsets * (size_t)r->nspeeds * BL_MC_NQ;
+  size_t ns = (size_t)r->nsets * (size_t)r->nspeeds * BL_QTY_N;
   bl_mc_stat *st = calloc(ns, sizeof *st);
   double *x = malloc(2 * (size_t)r->nseeds * sizeof *x);
   if (!st || !x) {
@@ -112,13 +96,13 @@ int bl_mc_compute_stats(bl_mc_result *r, const double *fractiles_pct, int nfrac,
   int rc = 0;
   for (int set = 0; set < r->nsets && !rc; set++)
     for (int v = 0; v < r->nspeeds && !rc; v++)
-      for (int q = 0; q < BL_MC_NQ && !rc; q++) {
+      for (int q = 0; q < BL_QTY_N && !rc; q++) {
         for (int k = 0; k < r->nseeds; k++)
-          x[k] = bl_mc_row_value(&r->rows[((long)set * r->nseeds + k) * r->nspeeds + v], q);
+          x[k] = r->rows[((long)set * r->nseeds + k) * r->nspeeds + v].pk[q].value;
         rc = bl_mc_sample_stats(x, r->nseeds, fractiles_pct, nfrac, x + r->nseeds,
-                                &st[((size_t)set * r->nspeeds + v) * BL_MC_NQ + q], err);
+                                &st[((size_t)set * r->nspeeds + v) * BL_QTY_N + q], err);
         if (rc)
-          bl_error_prefix(err, "%s at v = %g m/s: ", bl_mc_quantity_name(q),
+          bl_error_prefix(err, "%s at v = %g m/s: ", bl_quantity_get((bl_quantity)q)->name,
                           r->rows[(long)set * r->nseeds * r->nspeeds + v].v);
       }
   free(x);
@@ -135,5 +119,5 @@ int bl_mc_compute_stats(bl_mc_result *r, const double *fractiles_pct, int nfrac,
 
 const bl_mc_stat *bl_mc_stat_at(const bl_mc_result *r, int set, int speed, int q) {
   if (!r->stats) return NULL;
-  return &r->stats[((size_t)set * r->nspeeds + speed) * BL_MC_NQ + q];
+  return &r->stats[((size_t)set * r->nspeeds + speed) * BL_QTY_N + q];
 }

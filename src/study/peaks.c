@@ -40,10 +40,10 @@ static int pr_push(void *ctx, double t, const double *w, const double *a, const 
   }
   double w0 = w[r->np], wL = w[r->np + 1];
   for (int i = 0; i < r->np; i++) {
-    upd(&r->row.w, w[i], r->x[i], t);
-    upd(&r->row.a, a[i], r->x[i], t);
+    upd(&r->row.pk[BL_QTY_DISP], w[i], r->x[i], t);
+    upd(&r->row.pk[BL_QTY_ACC], a[i], r->x[i], t);
     double rel = w[i] - w0 - (wL - w0) * r->x[i] / r->L;
-    upd(&r->row.wrel, rel, r->x[i], t);
+    upd(&r->row.pk[BL_QTY_REL], rel, r->x[i], t);
     r->acc[(size_t)r->nt * r->np + i] = (float)a[i];
   }
   r->nt++;
@@ -145,14 +145,14 @@ static int modal_peaks(bl_peakrec *r, double cutoff) {
     free(bound), free(f);
     return -1;
   }
-  modal_peak(r, r->q, 0, bound, &r->row.w);
-  modal_peak(r, r->q, 1, bound, &r->row.wrel);
-  modal_peak(r, r->qdd, 0, bound, &r->row.a);
+  modal_peak(r, r->q, 0, bound, &r->row.pk[BL_QTY_DISP]);
+  modal_peak(r, r->q, 1, bound, &r->row.pk[BL_QTY_REL]);
+  modal_peak(r, r->qdd, 0, bound, &r->row.pk[BL_QTY_ACC]);
   bl_lowpass lp;
   memcpy(f, r->qdd, sizeof(double) * (size_t)r->nt * nb);
   if (design_filter(cutoff, r->dt, &lp))
     for (int m = 0; m < nb; m++) bl_filtfilt(&lp, f + m, r->nt, nb);
-  modal_peak(r, f, 0, bound, &r->row.af);
+  modal_peak(r, f, 0, bound, &r->row.pk[BL_QTY_ACC_FILTERED]);
   free(bound), free(f);
   return 0;
 }
@@ -180,7 +180,7 @@ bl_recorder bl_peakrec_start(bl_peakrec *r, int np, const double *x, double L) {
   return rec;
 }
 
-int bl_peakrec_finish(bl_peakrec *r, double cutoff_Hz) { return filtered_peak(r, cutoff_Hz, &r->row.af); }
+int bl_peakrec_finish(bl_peakrec *r, double cutoff_Hz) { return filtered_peak(r, cutoff_Hz, &r->row.pk[BL_QTY_ACC_FILTERED]); }
 
 void bl_peakrec_free(bl_peakrec *r) { free(r->acc), free(r->phi), free(r->q), free(r->qdd); }
 
@@ -194,14 +194,14 @@ int bl_history_peaks(const bl_history *h, double L, double cutoff_Hz, bl_spectru
   for (long k = 0; k < h->nt; k++)
     for (int i = 0; i < np; i++) {
       double t = h->t[k];
-      upd(&row->w, h->w[(size_t)k * np + i], h->x[i], t);
-      upd(&row->a, h->a[(size_t)k * np + i], h->x[i], t);
+      upd(&row->pk[BL_QTY_DISP], h->w[(size_t)k * np + i], h->x[i], t);
+      upd(&row->pk[BL_QTY_ACC], h->a[(size_t)k * np + i], h->x[i], t);
       if (i0 >= 0 && iL >= 0) {
         double w0 = h->w[(size_t)k * np + i0], wL = h->w[(size_t)k * np + iL];
-        upd(&row->wrel, h->w[(size_t)k * np + i] - w0 - (wL - w0) * h->x[i] / L, h->x[i], t);
+        upd(&row->pk[BL_QTY_REL], h->w[(size_t)k * np + i] - w0 - (wL - w0) * h->x[i] / L, h->x[i], t);
       }
     }
-  if (i0 < 0 || iL < 0) row->wrel.value = NAN;
+  if (i0 < 0 || iL < 0) row->pk[BL_QTY_REL].value = NAN;
   bl_lowpass lp;
   int filt = design_filter(cutoff_Hz, h->dt, &lp);
   double *col = malloc(sizeof(double) * (size_t)(h->nt + 1));
@@ -209,7 +209,7 @@ int bl_history_peaks(const bl_history *h, double L, double cutoff_Hz, bl_spectru
   for (int i = 0; i < np; i++) {
     for (long k = 0; k < h->nt; k++) col[k] = h->a[(size_t)k * np + i];
     if (filt) bl_filtfilt(&lp, col, h->nt, 1);
-    for (long k = 0; k < h->nt; k++) upd(&row->af, col[k], h->x[i], h->t[k]);
+    for (long k = 0; k < h->nt; k++) upd(&row->pk[BL_QTY_ACC_FILTERED], col[k], h->x[i], h->t[k]);
   }
   free(col);
   row->done = 1;

@@ -136,11 +136,16 @@ int bl_response_lowpass(double cutoff_Hz, double dt_s, bl_lowpass *lp) {
          bl_lowpass_design(cutoff_Hz, 1.0 / dt_s, lp) == 0;
 }
 
+/* The quantity table (response.h), in the order of bl_quantity: the order of
+ * the CSV columns and JSON objects. */
 static const bl_quantity_info QUANTITIES[BL_QTY_N] = {
-    {BL_QTY_DISP, "w", "disp", "m"},
-    {BL_QTY_ACC, "a", "acc", "m/s^2"},
-    {BL_QTY_ACC_FILTERED, "af", "acc_filtered", "m/s^2"},
-    {BL_QTY_REL, "wrel", "rel", "m"},
+    {BL_QTY_DISP, "w", "disp", "m", "w_b", "w_b", "value_m", "displacement", "w_b", "", 1e3, "mm", 0},
+    {BL_QTY_ACC, "a", "acc", "m/s^2", "a_b", "a_b", "value_mps2", "acceleration (raw)", "a_b", ", raw", 1, "m/s^2",
+     BL_QTY_ACCEL},
+    {BL_QTY_ACC_FILTERED, "af", "acc_filtered", "m/s^2", "a_b", "a_b_filtered", "value_mps2", "acceleration (filtered)",
+     "a_b", ", low-pass filtered", 1, "m/s^2", BL_QTY_ACCEL | BL_QTY_FILTERED},
+    {BL_QTY_REL, "wrel", "rel", "m", "w_rel", "w_rel", "value_m", "relative displacement", "w_b,rel", " (eq. 49)", 1e3,
+     "mm", BL_QTY_SPAN},
 };
 
 const bl_quantity_info *bl_quantity_find(const char *name) {
@@ -154,11 +159,12 @@ const bl_quantity_info *bl_quantity_get(bl_quantity q) {
 }
 
 const bl_peak *bl_row_peak(const bl_spectrum_row *row, bl_quantity q) {
-  switch (q) {
-  case BL_QTY_DISP: return &row->w;
-  case BL_QTY_ACC: return &row->a;
-  case BL_QTY_ACC_FILTERED: return &row->af;
-  case BL_QTY_REL: return &row->wrel;
-  default: return NULL;
-  }
+  return (int)q >= 0 && q < BL_QTY_N ? &row->pk[q] : NULL;
+}
+
+void bl_quantity_label(bl_quantity q, const char *filter_name, char *buf, size_t len) {
+  const bl_quantity_info *qi = bl_quantity_get(q);
+  if (!qi) snprintf(buf, len, "?");
+  else if (qi->flags & BL_QTY_FILTERED) snprintf(buf, len, "max|%s| %s", qi->column, filter_name ? filter_name : "");
+  else snprintf(buf, len, "max|%s|", qi->column);
 }

@@ -123,7 +123,7 @@ void tui_collect_job(tui_app *a) {
     const tui_run *r = tui_runs_get(&a->runs, last);
     if (r->kind == TUI_RUN_HISTORY)
       tui_app_status(a, 0, "run #%d at %g m/s: max|w| %.3f mm, max|a| %.3f m/s^2 (filtered %.3f) at x = 0, L/2, L", last,
-                     r->speed, r->peaks.w.value * 1e3, r->peaks.a.value, r->peaks.af.value);
+                     r->speed, r->peaks.pk[BL_QTY_DISP].value * 1e3, r->peaks.pk[BL_QTY_ACC].value, r->peaks.pk[BL_QTY_ACC_FILTERED].value);
     else
     {
       char sv[40];
@@ -198,7 +198,7 @@ int tui_export_png(tui_app *a, const char *path, bl_error *err) {
     pd.plot.xlabel = vis[0]->kind == TUI_RUN_HISTORY ? "time t [s]" : "train speed v [m/s]";
     pd.plot.key = n > 4 ? BL_KEY_BELOW_COLUMNS : BL_KEY_BELOW;
     snprintf(pd.title, sizeof pd.title, "%s", t);
-    snprintf(pd.ylabel, sizeof pd.ylabel, "%s", tui_quantity_axis(a->quantity, vis[0]->kind == TUI_RUN_HISTORY));
+    tui_quantity_axis(a->quantity, vis[0]->kind == TUI_RUN_HISTORY, pd.ylabel, sizeof pd.ylabel);
     rc = bl_plot_png(&pd.plot, path, err);
   }
   tui_plot_free(&pd);

@@ -127,7 +127,7 @@ int tui_app_init(tui_app *a, const char *model, bl_error *err) {
   a->sel = tui_fields_step(&a->fields, 0, 0);
   tui_runs_init(&a->runs);
   tui_worker_init(&a->worker);
-  a->quantity = TUI_Q_W;
+  a->quantity = BL_QTY_DISP;
   snprintf(a->sweep_path, sizeof a->sweep_path, "ballast.kx");
   static const double MULT[] = {0.5, 1, 2, 5, 10};
   a->sweep_n = 5;

@@ -101,7 +101,7 @@ typedef struct tui_app {
   int first_curve_pending;
   tui_worker worker;
   tui_progress progress;
-  tui_quantity quantity;
+  bl_quantity quantity;           /* the view: a row of the quantity table */
   char sweep_path[64];
   double sweep_mult[TUI_SWEEP_MAX];
   int sweep_n;

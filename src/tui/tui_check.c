@@ -95,8 +95,8 @@ static void run_check(tui_app *a) {
         row->v = r.trains[0].rows[k].v, row->done = 1;
         for (int i = 0; i < r.ntrains; i++) {
           const bl_check_speed *s = &r.trains[i].rows[k];
-          if (s->w > row->w.value) row->w = (bl_peak){s->w, s->x_w, NAN};
-          if (s->a > row->af.value) row->af = row->a = (bl_peak){s->a, s->x_a, NAN};
+          if (s->w > row->pk[BL_QTY_DISP].value) row->pk[BL_QTY_DISP] = (bl_peak){s->w, s->x_w, NAN};
+          if (s->a > row->pk[BL_QTY_ACC_FILTERED].value) row->pk[BL_QTY_ACC_FILTERED] = row->pk[BL_QTY_ACC] = (bl_peak){s->a, s->x_a, NAN};
         }
       }
       run->complete = 1, run->L = m.bridge.L, run->npoints = r.npoints;
@@ -104,7 +104,7 @@ static void run_check(tui_app *a) {
       snprintf(run->solver, sizeof run->solver, "EN check");
       snprintf(run->tag, sizeof run->tag, "EN HSLM envelope");
       tui_runs_add(&a->runs, run);
-      a->quantity = TUI_Q_AF;
+      a->quantity = BL_QTY_ACC_FILTERED;
       a->plot_valid = 0;
     } else {
       tui_run_free(run);

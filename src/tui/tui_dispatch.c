@@ -142,7 +142,7 @@ static void handle_browse(tui_app *a, const tui_event *ev) {
     break;
   }
   case TUI_A_VIEW:
-    a->quantity = (tui_quantity)((a->quantity + 1) % TUI_Q_COUNT);
+    a->quantity = (bl_quantity)((a->quantity + 1) % BL_QTY_N);
     a->plot_valid = 0;
     tui_app_status(a, 0, "showing %s", tui_quantity_name(a->quantity));
     break;

@@ -9,43 +9,42 @@
  * ballasted track, drawn in the acceleration views. */
 #define TUI_ACCEL_LIMIT 3.5
 
-static const char *const QNAMES[] = {"displacement", "acceleration (filtered)", "acceleration (raw)",
-                                     "relative displacement"};
-
-const char *tui_quantity_name(tui_quantity q) { return q >= 0 && q < TUI_Q_COUNT ? QNAMES[q] : "?"; }
-
-const char *tui_quantity_axis(tui_quantity q, int crossing) {
-  static const char *const SPEC[] = {"max |w_b| [mm]", "max |a_b|, low-pass filtered [m/s^2]", "max |a_b|, raw [m/s^2]",
-                                     "max |w_b,rel| (eq. 49) [mm]"};
-  static const char *const HIST[] = {"w_b(L/2, t) [mm]", "a_b(L/2, t), low-pass filtered [m/s^2]",
-                                     "a_b(L/2, t), raw [m/s^2]", "w_b,rel(L/2, t) (eq. 49) [mm]"};
-  if (q < 0 || q >= TUI_Q_COUNT) return "?";
-  return crossing ? HIST[q] : SPEC[q];
+const char *tui_quantity_name(bl_quantity q) {
+  const bl_quantity_info *qi = bl_quantity_get(q);
+  return qi ? qi->words : "?";
 }
 
-static double row_value(const bl_spectrum_row *row, tui_quantity q) {
-  switch (q) {
-  case TUI_Q_W: return row->w.value * 1e3;
-  case TUI_Q_AF: return row->af.value;
-  case TUI_Q_A: return row->a.value;
-  default: return row->wrel.value * 1e3;
-  }
+const char *tui_quantity_axis(bl_quantity q, int crossing, char *buf, size_t len) {
+  const bl_quantity_info *qi = bl_quantity_get(q);
+  if (!qi) snprintf(buf, len, "?");
+  else if (crossing) snprintf(buf, len, "%s(L/2, t)%s [%s]", qi->symbol, qi->note, qi->plot_unit);
+  else snprintf(buf, len, "max |%s|%s [%s]", qi->symbol, qi->note, qi->plot_unit);
+  return buf;
 }
 
-static double trace_value(const tui_run *r, long k, tui_quantity q) {
+static double row_value(const bl_spectrum_row *row, bl_quantity q) {
+  return bl_quantity_get(q)->plot_scale * row->pk[q].value;
+}
+
+/* The midspan history of a crossing (the workbench keeps w, a at 0, L/2, L
+ * and the filtered a at L/2) in the plot unit of q. */
+static double trace_value(const tui_run *r, long k, bl_quantity q) {
   const double *w = r->w3 + 3 * k, *a = r->a3 + 3 * k;
+  double v;
   switch (q) {
-  case TUI_Q_W: return w[1] * 1e3;
-  case TUI_Q_AF: return r->af_mid[k];
-  case TUI_Q_A: return a[1];
+  case BL_QTY_DISP: v = w[1]; break;
+  case BL_QTY_ACC_FILTERED: v = r->af_mid[k]; break;
+  case BL_QTY_ACC: v = a[1]; break;
   /* eq. (49) at midspan: deflection measured from the straight line
    * through the deflected ends */
-  default: return (w[1] - 0.5 * (w[0] + w[2])) * 1e3;
+  case BL_QTY_REL: v = w[1] - 0.5 * (w[0] + w[2]); break;
+  default: return NAN; /* a quantity the workbench does not keep over time */
   }
+  return bl_quantity_get(q)->plot_scale * v;
 }
 
 static double point_x(const tui_run *r, int hist, long k) { return hist ? r->t[k] : r->rows[k].v; }
-static double point_y(const tui_run *r, int hist, long k, tui_quantity q) {
+static double point_y(const tui_run *r, int hist, long k, bl_quantity q) {
   return hist ? trace_value(r, k, q) : row_value(&r->rows[k], q);
 }
 
@@ -54,7 +53,7 @@ void tui_plot_free(tui_plotdata *pd) {
   memset(pd, 0, sizeof *pd);
 }
 
-int tui_plot_build(tui_plotdata *pd, const tui_run *const *runs, int n, tui_quantity q,
+int tui_plot_build(tui_plotdata *pd, const tui_run *const *runs, int n, bl_quantity q,
                    const double *v_res, int width, int height, bl_error *err) {
   memset(pd, 0, sizeof *pd);
   if (n > TUI_PLOT_SERIES) n = TUI_PLOT_SERIES;
@@ -97,7 +96,7 @@ int tui_plot_build(tui_plotdata *pd, const tui_run *const *runs, int n, tui_quan
   }
   pd->plot.nseries = ns;
   pd->plot.series = pd->series;
-  int accel = q == TUI_Q_AF || q == TUI_Q_A;
+  int accel = (bl_quantity_get(q)->flags & BL_QTY_ACCEL) != 0;
   if (hist) {
     snprintf(pd->title, sizeof pd->title, "midspan %s", tui_quantity_name(q));
     pd->plot.xlabel = "t [s]";
@@ -105,7 +104,7 @@ int tui_plot_build(tui_plotdata *pd, const tui_run *const *runs, int n, tui_quan
     snprintf(pd->title, sizeof pd->title, "max %s", tui_quantity_name(q));
     pd->plot.xlabel = "v [m/s]";
   }
-  snprintf(pd->ylabel, sizeof pd->ylabel, "%s", accel ? "[m/s^2]" : "[mm]");
+  snprintf(pd->ylabel, sizeof pd->ylabel, "[%s]", bl_quantity_get(q)->plot_unit);
   pd->plot.title = pd->title;
   pd->plot.ylabel = pd->ylabel;
   if (accel) {

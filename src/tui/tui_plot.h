@@ -10,18 +10,13 @@
 #include "ballast/plot.h"
 #include "tui_runs.h"
 
-typedef enum {
-  TUI_Q_W = 0,      /* max |w_b| [mm]; crossing: w_b(L/2, t) */
-  TUI_Q_AF = 1,     /* max |a_b| low-pass filtered [m/s^2] */
-  TUI_Q_A = 2,      /* max |a_b| raw [m/s^2] */
-  TUI_Q_WREL = 3,   /* max |w_b,rel| eq. (49) [mm] */
-  TUI_Q_COUNT = 4
-} tui_quantity;
-
-const char *tui_quantity_name(tui_quantity q);
-/* Axis label with symbol and unit: "max |w_b| [mm]" (spectrum) or
- * "w_b(L/2, t) [mm]" (crossing). */
-const char *tui_quantity_axis(tui_quantity q, int crossing);
+/* The quantities are the rows of the quantity table (bl_quantity,
+ * response.h); the view key cycles them in its order.  A crossing shows the
+ * midspan history of the same quantity. */
+const char *tui_quantity_name(bl_quantity q);
+/* Axis label with symbol and unit into buf: "max |w_b| [mm]" (spectrum) or
+ * "w_b(L/2, t) [mm]" (crossing); returns buf. */
+const char *tui_quantity_axis(bl_quantity q, int crossing, char *buf, size_t len);
 
 #define TUI_PLOT_SERIES 16
 #define TUI_PLOT_MARKS 8
@@ -41,7 +36,7 @@ typedef struct tui_plotdata {
  * NULL) gives the four resonance speeds of the first mode, eq. (45), that
  * spectrum plots mark.
  * width, height: characters (dumb) or pixels (png).  0 or BL_ENOMEM. */
-int tui_plot_build(tui_plotdata *pd, const tui_run *const *runs, int n, tui_quantity q,
+int tui_plot_build(tui_plotdata *pd, const tui_run *const *runs, int n, bl_quantity q,
                    const double *v_res, int width, int height, bl_error *err);
 void tui_plot_free(tui_plotdata *pd);
 

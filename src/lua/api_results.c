@@ -1,6 +1,7 @@
 /* api_results.c - helpers shared by the result objects of the Lua API
  * (api_history.c, api_spectrum.c): which peak a name means, the filter
  * cutoff and approach options, and the class set-up of a result type. */
+#include <stdio.h>
 #include <string.h>
 #include "ballast/ballast.h"
 #include "api_internal.h"
@@ -36,9 +37,18 @@ const bl_peak *bl_api_row_peak(const bl_spectrum_row *r, const char *kind) {
 
 const char *bl_api_check_kind(lua_State *L, int arg, const bl_spectrum_row *probe) {
   const char *kind = luaL_checkstring(L, arg);
-  if (!bl_api_row_peak(probe, kind))
-    luaL_argerror(L, arg, lua_pushfstring(L, "expected \"w\", \"a\", \"af\" or \"wrel\" (also \"disp\", \"acc\", "
-                                             "\"acc_filtered\", \"rel\"), got \"%s\"", kind));
+  if (!bl_api_row_peak(probe, kind)) {
+    /* "w", "a", "af" or "wrel" (also "disp", ...): the quantity table's names and aliases */
+    char names[160], alias[160];
+    size_t n = 0, m = 0;
+    for (int q = 0; q < BL_QTY_N && n < sizeof names && m < sizeof alias; q++) {
+      const bl_quantity_info *qi = bl_quantity_get((bl_quantity)q);
+      const char *sep = q == 0 ? "" : q + 1 < BL_QTY_N ? ", " : " or ";
+      n += (size_t)snprintf(names + n, sizeof names - n, "%s\"%s\"", sep, qi->name);
+      m += (size_t)snprintf(alias + m, sizeof alias - m, "%s\"%s\"", q ? ", " : "", qi->alias);
+    }
+    luaL_argerror(L, arg, lua_pushfstring(L, "expected %s (also %s), got \"%s\"", names, alias, kind));
+  }
   return kind;
 }
 

@@ -86,9 +86,15 @@ static int spectrum_column(lua_State *L) {
   bl_spectrum_row probe;
   memset(&probe, 0, sizeof probe);
   double v;
-  if (!column_value(&probe, name, &v))
-    return luaL_argerror(L, 2, lua_pushfstring(L, "unknown column '%s' (columns: v, w, w_x, w_t, a, a_x, a_t, "
-                                                  "af, af_x, af_t, wrel, wrel_x, wrel_t)", name));
+  if (!column_value(&probe, name, &v)) {
+    char cols[256] = "v";
+    size_t n = 1;
+    for (int q = 0; q < BL_QTY_N && n < sizeof cols; q++) {
+      const char *qn = bl_quantity_get((bl_quantity)q)->name;
+      n += (size_t)snprintf(cols + n, sizeof cols - n, ", %s, %s_x, %s_t", qn, qn, qn);
+    }
+    return luaL_argerror(L, 2, lua_pushfstring(L, "unknown column '%s' (columns: %s)", name, cols));
+  }
   lua_createtable(L, as->sp.ndone, 0);
   int k = 0;
   for (int r = 0; r < as->sp.n; r++)

@@ -9,7 +9,9 @@
 #include "ballast/soil.h"
 #include "engine.h"
 
-/* Every solver's operations; each names its record (solver_info.h). */
+/* Every solver's operations (one per record of solver_info.h, which each
+ * names by its value), defined in the solver's own file. */
+extern const bl_solver_ops bl_approach1_ops, bl_approach2_ops, bl_fe_ops, bl_bridge_ops;
 static const bl_solver_ops *const OPS[] = {&bl_approach1_ops, &bl_approach2_ops, &bl_fe_ops, &bl_bridge_ops};
 
 static const bl_solver_ops *ops_for(bl_approach a) {

@@ -39,7 +39,8 @@ struct bl_solver {
   int impl_shared;       /* impl belongs to another solver (bl_solver_reseed) */
 };
 
-extern const bl_solver_ops bl_approach1_ops, bl_approach2_ops, bl_fe_ops, bl_bridge_ops;
+/* Each solver file defines one `const bl_solver_ops bl_<name>_ops`; solver.c
+ * declares and lists them (the one list of solver operations). */
 
 /* Shared kinematics (share/doc/model.md "Start and end"): axle k at x_k(t) = -L0 + v t - d_k. */
 void bl_run_times(const bl_solver *s, double v, double t_after, bl_run_info *info);

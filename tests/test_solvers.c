@@ -20,6 +20,7 @@
 #include <string.h>
 #include <cmocka.h>
 #include "ballast/ballast.h"
+#include "ballast/check.h"
 #include "engine.h"
 #include "solver_impl.h"
 
@@ -167,10 +168,10 @@ static void test_a1_a2(void **st) {
   double vs[3] = {50, 70, 90};
   for (int i = 0; i < 3; i++) {
     bl_spectrum_row r1 = peaks(&m, BL_APPROACH_1, vs[i]), r2 = peaks(&m, BL_APPROACH_2, vs[i]);
-    print_message("v %.0f: w A1 %.5e A2 %.5e (%.3f %%); a_f A1 %.4f A2 %.4f (%.3f %%)\n", vs[i], r1.w.value, r2.w.value,
-                  100 * rel(r2.w.value, r1.w.value), r1.af.value, r2.af.value, 100 * rel(r2.af.value, r1.af.value));
-    assert_true(rel(r2.w.value, r1.w.value) < 0.01);
-    assert_true(rel(r2.af.value, r1.af.value) < 0.02); /* achieved: <= 1.4 % (50 m/s) */
+    print_message("v %.0f: w A1 %.5e A2 %.5e (%.3f %%); a_f A1 %.4f A2 %.4f (%.3f %%)\n", vs[i], r1.pk[BL_QTY_DISP].value, r2.pk[BL_QTY_DISP].value,
+                  100 * rel(r2.pk[BL_QTY_DISP].value, r1.pk[BL_QTY_DISP].value), r1.pk[BL_QTY_ACC_FILTERED].value, r2.pk[BL_QTY_ACC_FILTERED].value, 100 * rel(r2.pk[BL_QTY_ACC_FILTERED].value, r1.pk[BL_QTY_ACC_FILTERED].value));
+    assert_true(rel(r2.pk[BL_QTY_DISP].value, r1.pk[BL_QTY_DISP].value) < 0.01);
+    assert_true(rel(r2.pk[BL_QTY_ACC_FILTERED].value, r1.pk[BL_QTY_ACC_FILTERED].value) < 0.02); /* achieved: <= 1.4 % (50 m/s) */
   }
   bl_model_free(&m);
 }
@@ -183,25 +184,25 @@ static void test_newmark_rk4_dt(void **st) {
   bl_spectrum_row nm = peaks(&m, BL_APPROACH_1, 70);
   m.solver.integrator = BL_INTEG_RK4;
   bl_spectrum_row rk = peaks(&m, BL_APPROACH_1, 70);
-  print_message("Newmark vs RK4 (dt 1e-4): w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(rk.w.value, nm.w.value),
-                100 * rel(rk.af.value, nm.af.value), 100 * rel(rk.a.value, nm.a.value));
-  assert_true(rel(rk.w.value, nm.w.value) < 0.002);
-  assert_true(rel(rk.af.value, nm.af.value) < 0.002);
+  print_message("Newmark vs RK4 (dt 1e-4): w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(rk.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value),
+                100 * rel(rk.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value), 100 * rel(rk.pk[BL_QTY_ACC].value, nm.pk[BL_QTY_ACC].value));
+  assert_true(rel(rk.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value) < 0.002);
+  assert_true(rel(rk.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value) < 0.002);
   m.solver.integrator = BL_INTEG_NEWMARK;
   m.solver.dt = 2e-4;
   bl_spectrum_row c2 = peaks(&m, BL_APPROACH_1, 70);
   m.solver.dt = 1e-4;
-  print_message("dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(c2.w.value, nm.w.value),
-                100 * rel(c2.af.value, nm.af.value));
-  assert_true(rel(c2.w.value, nm.w.value) < 0.005);
-  assert_true(rel(c2.af.value, nm.af.value) < 0.005);
+  print_message("dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(c2.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value),
+                100 * rel(c2.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value));
+  assert_true(rel(c2.pk[BL_QTY_DISP].value, nm.pk[BL_QTY_DISP].value) < 0.005);
+  assert_true(rel(c2.pk[BL_QTY_ACC_FILTERED].value, nm.pk[BL_QTY_ACC_FILTERED].value) < 0.005);
   /* Approach 2 likewise */
   bl_spectrum_row b1 = peaks(&m, BL_APPROACH_2, 70);
   m.solver.dt = 2e-4;
   bl_spectrum_row b2 = peaks(&m, BL_APPROACH_2, 70);
-  print_message("Approach 2 dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(b2.w.value, b1.w.value),
-                100 * rel(b2.af.value, b1.af.value));
-  assert_true(rel(b2.w.value, b1.w.value) < 0.005 && rel(b2.af.value, b1.af.value) < 0.005);
+  print_message("Approach 2 dt 2e-4 -> 1e-4: w %.3f %%, a_f %.3f %%\n", 100 * rel(b2.pk[BL_QTY_DISP].value, b1.pk[BL_QTY_DISP].value),
+                100 * rel(b2.pk[BL_QTY_ACC_FILTERED].value, b1.pk[BL_QTY_ACC_FILTERED].value));
+  assert_true(rel(b2.pk[BL_QTY_DISP].value, b1.pk[BL_QTY_DISP].value) < 0.005 && rel(b2.pk[BL_QTY_ACC_FILTERED].value, b1.pk[BL_QTY_ACC_FILTERED].value) < 0.005);
   bl_model_free(&m);
 }
 
@@ -213,10 +214,10 @@ static void test_nr_convergence(void **st) {
   bl_spectrum_row a = peaks(&m, BL_APPROACH_1, 70);
   m.solver.Nr = 200;
   bl_spectrum_row b = peaks(&m, BL_APPROACH_1, 70);
-  print_message("Nr 100 -> 200: w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(a.w.value, b.w.value),
-                100 * rel(a.af.value, b.af.value), 100 * rel(a.a.value, b.a.value));
-  assert_true(rel(a.af.value, b.af.value) < 0.01);
-  assert_true(rel(a.w.value, b.w.value) < 0.01);
+  print_message("Nr 100 -> 200: w %.3f %%, a_f %.3f %%, a raw %.3f %%\n", 100 * rel(a.pk[BL_QTY_DISP].value, b.pk[BL_QTY_DISP].value),
+                100 * rel(a.pk[BL_QTY_ACC_FILTERED].value, b.pk[BL_QTY_ACC_FILTERED].value), 100 * rel(a.pk[BL_QTY_ACC].value, b.pk[BL_QTY_ACC].value));
+  assert_true(rel(a.pk[BL_QTY_ACC_FILTERED].value, b.pk[BL_QTY_ACC_FILTERED].value) < 0.01);
+  assert_true(rel(a.pk[BL_QTY_DISP].value, b.pk[BL_QTY_DISP].value) < 0.01);
   bl_model_free(&m);
 }
 
@@ -288,9 +289,9 @@ static void test_convective(void **st) {
   }
   print_message("convective terms: w %.4e kept, %.4e dropped (+%.1f %%); max dynamic contact force on the bridge "
                 "%.1f kN kept, %.1f kN dropped\n",
-                r[0].w.value, r[1].w.value, 100 * (r[1].w.value / r[0].w.value - 1), pmax[0] / 1e3, pmax[1] / 1e3);
+                r[0].pk[BL_QTY_DISP].value, r[1].pk[BL_QTY_DISP].value, 100 * (r[1].pk[BL_QTY_DISP].value / r[0].pk[BL_QTY_DISP].value - 1), pmax[0] / 1e3, pmax[1] / 1e3);
   /* dropping them changes the response measurably (share/doc/model.md: 16-22 % in an FE model) */
-  assert_true(fabs(r[1].w.value / r[0].w.value - 1) > 0.02 || fabs(pmax[1] - pmax[0]) > 5e3);
+  assert_true(fabs(r[1].pk[BL_QTY_DISP].value / r[0].pk[BL_QTY_DISP].value - 1) > 0.02 || fabs(pmax[1] - pmax[0]) > 5e3);
   bl_solver_free(s);
   bl_model_free(&m);
 }
@@ -500,21 +501,72 @@ static void test_modal_peaks(void **st) {
       bl_spectrum_row hr;
       assert_int_equal(bl_history_peaks(&h, m.bridge.L, cut, &hr), 0);
       const bl_spectrum_row *mr = &sp.rows[0];
-      const bl_peak *pm[3] = {&mr->w, &mr->a, &mr->wrel}, *ph[3] = {&hr.w, &hr.a, &hr.wrel};
+      const bl_peak *pm[3] = {&mr->pk[BL_QTY_DISP], &mr->pk[BL_QTY_ACC], &mr->pk[BL_QTY_REL]}, *ph[3] = {&hr.pk[BL_QTY_DISP], &hr.pk[BL_QTY_ACC], &hr.pk[BL_QTY_REL]};
       for (int q = 0; q < 3; q++) {
         assert_true(pm[q]->value == ph[q]->value && pm[q]->value > 0);
         assert_true(pm[q]->x == ph[q]->x);
         assert_true(fabs(pm[q]->t - ph[q]->t) < 1e-9);
       }
-      if (sup) assert_true(rel(mr->wrel.value, mr->w.value) > 1e-3);
+      if (sup) assert_true(rel(mr->pk[BL_QTY_REL].value, mr->pk[BL_QTY_DISP].value) > 1e-3);
       print_message("modal peaks %s %s: w %.6e a %.6e wrel %.6e equal; a_f %.9e vs %.9e (%.1e)\n", bl_solver_name(s),
-                    sup ? "soil" : "rigid", mr->w.value, mr->a.value, mr->wrel.value, mr->af.value, hr.af.value,
-                    rel(mr->af.value, hr.af.value));
-      assert_true(rel(mr->af.value, hr.af.value) < 1e-12);
+                    sup ? "soil" : "rigid", mr->pk[BL_QTY_DISP].value, mr->pk[BL_QTY_ACC].value, mr->pk[BL_QTY_REL].value, mr->pk[BL_QTY_ACC_FILTERED].value, hr.pk[BL_QTY_ACC_FILTERED].value,
+                    rel(mr->pk[BL_QTY_ACC_FILTERED].value, hr.pk[BL_QTY_ACC_FILTERED].value));
+      assert_true(rel(mr->pk[BL_QTY_ACC_FILTERED].value, hr.pk[BL_QTY_ACC_FILTERED].value) < 1e-12);
       bl_history_free(&h);
       bl_spectrum_free(&sp);
       bl_solver_free(s);
     }
+  bl_model_free(&m);
+}
+
+/* One record per solver (solver_info.h): every record has its operations
+ * (solver_new finds them and the solver names its record's key), its name
+ * and tag parse back to it through the one parser and through the parameter
+ * table (solver.approach, as --set does), and the check takes exactly the
+ * standard's beam and the solvers flagged BL_SOLVER_CHECK. */
+static void test_solver_records(void **st) {
+  (void)st;
+  bl_model m;
+  one_load(&m, 1e5);
+  bl_error e;
+  assert_true(bl_solver_count >= 4);
+  for (int i = 0; i < bl_solver_count; i++) {
+    const bl_solver_info *si = &bl_solver_infos[i];
+    assert_int_equal((int)si->approach, i + 1); /* consecutive from 1: the parameter table's order */
+    assert_string_equal(bl_solver_names[i], si->name);
+    assert_ptr_equal(bl_solver_info_of(si->approach), si);
+    assert_ptr_equal(bl_solver_info_find(si->name), si);
+    assert_ptr_equal(bl_solver_info_find(si->tag), si);
+    assert_ptr_equal(bl_solver_info_key(si->key), si);
+    bl_approach a = 0;
+    assert_int_equal(bl_approach_parse(si->tag, &a), 0);
+    assert_int_equal(a, si->approach);
+    assert_int_equal(bl_param_set_string(&m, "solver.approach", si->tag, &e), 0);
+    assert_int_equal(m.solver.approach, si->approach);
+    char buf[32];
+    assert_int_equal(bl_param_get_string(&m, "solver.approach", buf, sizeof buf, &e), 0);
+    assert_string_equal(buf, si->name);
+    bl_solver *s = NULL;
+    if (bl_solver_new_approach(&m, si->approach, &s, &e)) fail_msg("%s: %s", si->name, e.msg);
+    assert_string_equal(bl_solver_name(s), si->key);
+    bl_solver_free(s);
+    bl_approach c = 0;
+    assert_int_equal(bl_check_solver_parse(si->name, &c) == 0 && c == si->approach, (si->flags & BL_SOLVER_CHECK) != 0);
+  }
+  bl_approach a = BL_APPROACH_1;
+  assert_int_equal(bl_approach_parse("a3", &a), -1);
+  assert_int_equal(a, BL_APPROACH_1);
+  assert_null(bl_solver_info_of(BL_CHECK_EN_BEAM)); /* the check's beam is no solver */
+  assert_int_not_equal(bl_param_set_string(&m, "solver.approach", "approach1", &e), 0);
+  char names[96];
+  assert_string_equal(bl_solver_list_names(0, ", ", names, sizeof names), "1, 2, fe, bridge");
+  assert_string_equal(bl_check_solver_names(", ", names, sizeof names), "bridge, 1, 2");
+  assert_int_equal(bl_check_solver_parse("bridge", &a), 0);
+  assert_int_equal(a, BL_CHECK_EN_BEAM);
+  assert_string_equal(bl_check_solver_tag(BL_CHECK_EN_BEAM), "bridge");
+  assert_string_equal(bl_check_solver_tag(BL_APPROACH_2), "a2");
+  assert_int_equal(bl_check_solver_parse("fe", &a), -1);
+  assert_false(bl_check_solver_ok(BL_APPROACH_FE));
   bl_model_free(&m);
 }
 
@@ -524,6 +576,7 @@ int main(void) {
       cmocka_unit_test(test_newmark_rk4_dt), cmocka_unit_test(test_nr_convergence), cmocka_unit_test(test_energy),
       cmocka_unit_test(test_convective),    cmocka_unit_test(test_stability_limit),
       cmocka_unit_test(test_no_forces), cmocka_unit_test(test_decoupled_cars), cmocka_unit_test(test_zero_flags),     cmocka_unit_test(test_modal_peaks),
+      cmocka_unit_test(test_solver_records),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

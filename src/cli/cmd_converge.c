@@ -121,7 +121,7 @@ int bl_cmd_converge(int argc, char **argv) {
   nc++;
 
   printf("Convergence of %s, %s, v = %g m/s, %d points, filter %.1f Hz\n", cm.name,
-         cli_approach_name(app), v, npoints > 0 ? npoints : cm.m.study.points, cutoff);
+         bl_approach_title(app), v, npoints > 0 ? npoints : cm.m.study.points, cutoff);
   if (app != BL_APPROACH_1) printf("(Nr is used by Approach 1 only: --approach 1 for the Nr rows)\n");
   printf("%-18s %13s %9s %15s %9s %15s %9s %8s\n", "case", "max|w_b| [mm]", "change",
          "max|a_b| [m/s2]", "change", "filtered", "change", "wall [s]");
@@ -144,12 +144,12 @@ int bl_cmd_converge(int argc, char **argv) {
       have_prev = 0;
       continue;
     }
-    printf("%-18s %13.5f", cases[i].label, 1e3 * row.w.value);
-    print_change(row.w.value, prev.w.value, have_prev);
-    printf(" %15.5f", row.a.value);
-    print_change(row.a.value, prev.a.value, have_prev);
-    printf(" %15.5f", row.af.value);
-    print_change(row.af.value, prev.af.value, have_prev);
+    printf("%-18s %13.5f", cases[i].label, 1e3 * row.pk[BL_QTY_DISP].value);
+    print_change(row.pk[BL_QTY_DISP].value, prev.pk[BL_QTY_DISP].value, have_prev);
+    printf(" %15.5f", row.pk[BL_QTY_ACC].value);
+    print_change(row.pk[BL_QTY_ACC].value, prev.pk[BL_QTY_ACC].value, have_prev);
+    printf(" %15.5f", row.pk[BL_QTY_ACC_FILTERED].value);
+    print_change(row.pk[BL_QTY_ACC_FILTERED].value, prev.pk[BL_QTY_ACC_FILTERED].value, have_prev);
     printf(" %8.2f\n", wall);
     fflush(stdout);
     prev = row;

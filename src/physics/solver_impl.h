@@ -12,7 +12,7 @@ struct bl_structure;
  * depends on the solver is answered here, never by testing which table a
  * solver has. */
 typedef struct bl_solver_ops {
-  const char *name;
+  bl_approach approach; /* its record (solver_info.h): name, tag, key, title, flags */
   /* Speed-independent set-up; store state in s->impl. */
   int (*prepare)(struct bl_solver *s, bl_error *err);
   /* One crossing; must not modify s (called concurrently). */
@@ -25,6 +25,9 @@ typedef struct bl_solver_ops {
   double (*max_speed)(const struct bl_solver *s);
   /* The error for a speed above max_speed (names the limit and the remedy). */
   int (*speed_error)(const struct bl_solver *s, double v, bl_error *err);
+  /* Optional: the warnings (suspicious but legal values) of a model this
+   * solver is to run, appended to warn (bl_warn_append); NULL: none. */
+  void (*warn)(const bl_model *m, char *warn, size_t len);
 } bl_solver_ops;
 
 struct bl_solver {
@@ -36,7 +39,8 @@ struct bl_solver {
   int impl_shared;       /* impl belongs to another solver (bl_solver_reseed) */
 };
 
-extern const bl_solver_ops bl_approach1_ops, bl_approach2_ops, bl_fe_ops, bl_bridge_ops;
+/* Each solver file defines one `const bl_solver_ops bl_<name>_ops`; solver.c
+ * declares and lists them (the one list of solver operations). */
 
 /* Shared kinematics (share/doc/model.md "Start and end"): axle k at x_k(t) = -L0 + v t - d_k. */
 void bl_run_times(const bl_solver *s, double v, double t_after, bl_run_info *info);

@@ -37,7 +37,7 @@ static int eval_at(const evaluator *ev, double v, double *w, double *a, bl_error
   }
   bl_spectrum sp;
   int rc = bl_spectrum_run(ev->solver, &v, 1, &ev->so, &sp, err);
-  if (!rc && sp.n == 1 && sp.rows[0].done) *w = sp.rows[0].w.value, *a = sp.rows[0].af.value;
+  if (!rc && sp.n == 1 && sp.rows[0].done) *w = sp.rows[0].pk[BL_QTY_DISP].value, *a = sp.rows[0].pk[BL_QTY_ACC_FILTERED].value;
   else if (!rc) rc = bl_error_set(err, BL_ENUM, "refinement at %g m/s: no result", v);
   bl_spectrum_free(&sp);
   return rc;
@@ -160,7 +160,7 @@ int bl_check_refine(const bl_model *m, const bl_train *trains, const bl_check_op
     bl_solver *s = NULL;
     bl_model mt;
     memset(&mt, 0, sizeof mt);
-    if (r->solver == BL_APPROACH_BRIDGE) {
+    if (r->solver == BL_CHECK_EN_BEAM) {
       rc = bl_ml_plan_new(m, &trains[i], r->f_lim_Hz, r->zeta_bridge + r->delta_zeta, r->npoints, &plan, err);
       ev.plan = plan;
     } else {

@@ -7,7 +7,18 @@
  *  - LM71 on the paper's 17.5 m span (EI = 1.356e10 N m^2), centred: the
  *    midspan deflection by a midpoint-rule integration of the influence line
  *    (2e5 segments, independent of the closed-form integrals) is 11.00698 mm;
- *    Phi3 x that = 1.272264 x 11.00698 = 14.0038 mm (the issue's 14.0 mm). */
+ *    Phi3 x that = 1.272264 x 11.00698 = 14.0038 mm (the issue's 14.0 mm);
+ *  - forces by hand: LM71 on L = 20 m.  Centred (forces at 7.6, 9.2, 10.8,
+ *    12.4 m) M(L/2) = 250 kN x (3.8 + 4.6 + 4.6 + 3.8) m + 80 kN/m x 2 x
+ *    6.8^2/4 m^2 = 4200 + 1849.6 = 6049.6 kN m, but that is a minimum of
+ *    the distributed part: moving the group by d raises it at 80 d kN m/m
+ *    and leaves the forces' part unchanged until a force reaches midspan
+ *    (d = 0.8 m), after which the forces lose 250 kN m/m.  So the maximum
+ *    has a force at midspan (8.4, 10, 11.6, 13.2 m): 250 x (4.2 + 5 + 4.2 +
+ *    3.4) + 80 x (7.6^2 + 6^2)/4 = 4200 + 1875.2 = 6075.2 kN m; R(0) with the first force at the support: 250 kN x (4 -
+ *    9.6/20) + 80 kN/m x 14.4^2/(2 x 20) m = 880 + 414.72 = 1294.72 kN;
+ *    SW/0 on L = 10 m (one 15 m block covers the span): q L^2/8 = 1662.5
+ *    kN m and q L/2 = 665 kN. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -55,7 +66,30 @@ static void test_lm71_paper_span(void **state) {
   assert_rel(bl_en_udl_deflection(L, EI, L / 2, 133e3, L / 2 - c / 2, L / 2 + c / 2), lower, 1e-12);
 }
 
+static void test_lm71_forces(void **state) {
+  (void)state;
+  const double L = 10, q = 1e4, P = 1e5;
+  /* closed forms: P L / 4 at midspan, q L^2 / 8, q L / 2; pieces sum to the whole */
+  assert_rel(bl_en_point_moment_mid(L, P, 5), P * L / 4, 1e-15);
+  assert_rel(bl_en_point_moment_mid(L, P, 2), P * 2 / 2, 1e-15);
+  assert_rel(bl_en_point_reaction0(L, P, 2), P * 0.8, 1e-15);
+  assert_rel(bl_en_udl_moment_mid(L, q, -1, L + 1), q * L * L / 8, 1e-15);
+  assert_rel(bl_en_udl_moment_mid(L, q, 0, 3) + bl_en_udl_moment_mid(L, q, 3, 7) + bl_en_udl_moment_mid(L, q, 7, L),
+             q * L * L / 8, 1e-14);
+  assert_rel(bl_en_udl_reaction0(L, q, 0, L), q * L / 2, 1e-15);
+  assert_rel(bl_en_udl_reaction0(L, q, 0, 4) + bl_en_udl_reaction0(L, q, 4, L), q * L / 2, 1e-14);
+  assert_true(bl_en_point_reaction0(L, P, 0) == 0 && bl_en_udl_reaction0(L, q, L, L + 3) == 0);
+  double M, R;
+  bl_en_lm71_forces(20.0, 0, &M, &R);
+  assert_rel(M, 6075.2e3, 1e-9);
+  assert_rel(R, 1294.72e3, 1e-7);
+  bl_en_lm71_forces(10.0, 1, &M, &R);
+  assert_rel(M, 1662.5e3, 1e-9);
+  assert_rel(R, 665e3, 1e-9);
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_closed_forms), cmocka_unit_test(test_lm71_paper_span)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_closed_forms), cmocka_unit_test(test_lm71_paper_span),
+                                     cmocka_unit_test(test_lm71_forces)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

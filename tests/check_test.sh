@@ -32,8 +32,17 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 assert set(d) == {"limit_a", "pass", "complete", "v_max_checked", "damping", "trains", "envelope",
                   "edition", "refined", "factors", "precheck", "mass_bounds", "design", "deformation"}, sorted(d)
-assert set(d["design"]) == {"w", "M", "V", "R"} and d["design"]["M"] is None
-assert set(d["design"]["w"]) == {"dyn", "lm71", "governing"}
+assert set(d["design"]) == {"w", "M", "V", "R"}
+for k in "w", "M", "V":
+    assert set(d["design"][k]) == {"dyn", "lm71", "governing", "train"}, k
+assert set(d["design"]["R"]) == {"dyn", "lm71", "governing", "train", "dyn_min", "dead", "uplift"}
+# bridge-only forces (issue 21 step 3): V next to the support is R(0); the governing entry is the larger
+assert d["design"]["V"]["dyn"] == d["design"]["R"]["dyn"] and d["design"]["V"]["lm71"] == d["design"]["R"]["lm71"]
+for k in "w", "M", "V", "R":
+    e = d["design"][k]
+    assert e["governing"] == ("lm71" if e["lm71"] >= e["dyn"] else "dyn"), (k, e)
+# hand value: Phi3 x SW/0 on 17.5 m (one 15 m block centred: 133 kN/m x (L^2/8 - 2 x 1.25^2/4) = 4987.5 kN m)
+assert abs(d["design"]["M"]["lm71"] / ((2.16 / (17.5 ** 0.5 - 0.2) + 0.73) * 4987.5e3) - 1) < 1e-9
 assert abs(d["deformation"]["w_limit"] - 17.5 / 600) < 1e-12 and d["deformation"]["end_rotation_limit"] is None
 assert d["refined"] is True
 assert d["mass_bounds"] is None  # the paper's rhoA is not split by default
@@ -50,7 +59,10 @@ assert set(d["envelope"]) == {"a_max", "train", "v", "at_range_end"}
 assert len(d["trains"]) == 10
 for t in d["trains"]:
     assert set(t) == {"name", "a_max", "v_a_max", "w_max", "v_w_max", "w_static", "phi_dyn", "complete",
-                      "speeds_done"}, sorted(t)
+                      "speeds_done", "M_static", "M_max", "v_M_max", "phi_dyn_M", "R_static", "R_max", "v_R_max",
+                      "phi_dyn_R", "R_min"}, sorted(t)
+    assert abs(t["phi_dyn_M"] - (t["M_max"] / t["M_static"] - 1)) < 1e-9
+    assert abs(t["phi_dyn_R"] - (t["R_max"] / t["R_static"] - 1)) < 1e-9
     assert t["complete"] is True and t["speeds_done"] == 13
     assert abs(t["phi_dyn"] - (t["w_max"] / t["w_static"] - 1)) < 1e-9
     assert 40 <= t["v_a_max"] <= 100 and t["w_static"] > 0
@@ -141,6 +153,8 @@ python3 - int.json <<'EOF' || fail "interrupted JSON: per-train complete/speeds_
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["complete"] is False
+# solver 2: no forces (the interaction solvers have no force recovery): null
+assert d["design"]["M"] is None and d["design"]["R"] is None and d["trains"][0]["M_max"] is None
 for t in d["trains"]:
     assert t["complete"] == (t["speeds_done"] == 121), t
 assert any(not t["complete"] for t in d["trains"])

@@ -11,6 +11,8 @@
 
 /* "# ..." comment lines for the table on stdout */
 void bl_check_en_text(FILE *f, const bl_check_result *r);
+/* the force keys of one train's JSON object (null for solvers 1/2) */
+void bl_check_train_forces_json(bl_json *j, const bl_check_train *t);
 /* the keys inside the open top-level object of the check's JSON */
 void bl_check_en_json(bl_json *j, const bl_check_result *r);
 /* Markdown sections of report.md (one per step) */

@@ -28,6 +28,8 @@ typedef struct bl_check_design_effect {
   int computed;                 /* 0: not computed (null in the JSON) */
   double dyn;                   /* max over trains of (1 + phi'dyn + phi''/2) x static effect */
   char dyn_train[BL_NAME_MAX];
+  double dyn_min;               /* R only: least dynamic R(0, t) of the live load over trains and speeds [N]
+                                 * (NaN for w, M, V) */
   double lm71;                  /* Phi3 x alpha x max(LM71, SW/0) static effect */
   int governing;                /* 0: dyn, 1: lm71 */
 } bl_check_design_effect;
@@ -44,6 +46,7 @@ typedef struct bl_check_peak {
   int what;
   double v_grid, grid;          /* the local maximum on the speed grid [m/s], its value */
   double v, value;              /* refined speed [m/s] and value [m/s^2 or m] */
+  double M, v_M, R, v_R, R_min, v_R_min; /* bridge-only: force extremes over this peak's runs (NaN: none) */
 } bl_check_peak;
 
 /* per train (bl_check_train.ref): the refined peaks and the best of them */
@@ -51,6 +54,7 @@ typedef struct bl_check_refined {
   int done, npeaks, nskipped;   /* nskipped: local maxima beyond BL_CHECK_MAX_PEAKS (not refined) */
   bl_check_peak peak[BL_CHECK_MAX_PEAKS];
   double a, v_a, w, v_w;        /* the largest refined a and w with their speeds (NaN: none) */
+  double M, v_M, R, v_R, R_min, v_R_min; /* bridge-only: force extremes over the refinement runs (NaN: none) */
   int evals;                    /* solver runs spent */
 } bl_check_refined;
 
@@ -79,7 +83,11 @@ typedef struct bl_check_en {
   double alpha;                 /* classification factor used */
   double w_lm71, w_sw0;         /* static max deflection of LM71, SW/0 with alpha = 1 [m] */
   double theta_lm71, theta_sw0; /* static end rotation [rad] */
-  bl_check_design_effect design[4]; /* w, M, V, R (only w is computed, see check.md) */
+  double M_lm71, M_sw0;         /* static max M(L/2) of LM71, SW/0 with alpha = 1 [N m] */
+  double R_lm71, R_sw0;         /* static max R(0) [N] (= the shear next to the support) */
+  double R_dead;                /* support reaction of the bridge's own mass, rhoA g L / 2 [N] (g = 9.81 m/s^2;
+                                 * the lower-bound rhoA when the mass bounds run: the least hold-down) */
+  bl_check_design_effect design[4]; /* w, M(L/2), V (next to the support), R(0); M, V, R bridge-only */
   double def_w, def_w_limit;    /* deformation: alpha Phi3 LM71 deflection [m], L/600 [m] */
   double def_theta;             /* alpha Phi3 LM71 end rotation [rad] (limit: not confirmed, NaN) */
   char note[640];               /* edition and rules that are not applied, "" if none */

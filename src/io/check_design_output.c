@@ -30,10 +30,30 @@ void bl_check_en_text(FILE *f, const bl_check_result *r) {
                "end rotation %.3e rad\n",
             1e3 * w->dyn, w->dyn_train, 1e3 * w->lm71, e->alpha, w->governing ? "Phi3 alpha LM71/SW0" : "the dynamic value",
             1e3 * e->def_w, 1e3 * e->def_w_limit, e->def_theta);
+  if (e->design[1].computed)
+    fprintf(f, "# design M(L/2) = %.1f kN m (%s), V = R(0) = %.1f kN (%s) (6.4.6.5(3)); least R(0) of the live load "
+               "%.1f kN (dead load %.1f kN)\n", 1e-3 * fmax(e->design[1].dyn, e->design[1].lm71),
+            e->design[1].governing ? "Phi3 alpha LM71/SW0" : e->design[1].dyn_train,
+            1e-3 * fmax(e->design[3].dyn, e->design[3].lm71),
+            e->design[3].governing ? "Phi3 alpha LM71/SW0" : e->design[3].dyn_train, 1e-3 * e->design[3].dyn_min,
+            1e-3 * e->R_dead);
   if (e->note[0]) fprintf(f, "# note (EN 1991-2 steps): %s\n", e->note);
   if (e->precheck_done)
     fprintf(f, "# pre-check (6.4.4, Fig. 6.9): dynamic analysis %s: %s\n",
             e->precheck.dynamic_required ? "required" : "not required (run as asked)", e->precheck.reason);
+}
+
+void bl_check_train_forces_json(bl_json *j, const bl_check_train *t) {
+  const double nan = NAN;
+  bl_json_num(j, "M_static", t->forces ? t->M_static : nan);
+  bl_json_num(j, "M_max", t->forces ? t->M_max : nan);
+  bl_json_num(j, "v_M_max", t->forces ? t->v_M : nan);
+  bl_json_num(j, "phi_dyn_M", t->forces ? t->phi_dyn_M : nan);
+  bl_json_num(j, "R_static", t->forces ? t->R_static : nan);
+  bl_json_num(j, "R_max", t->forces ? t->R_max : nan);
+  bl_json_num(j, "v_R_max", t->forces ? t->v_R : nan);
+  bl_json_num(j, "phi_dyn_R", t->forces ? t->phi_dyn_R : nan);
+  bl_json_num(j, "R_min", t->forces ? t->R_min : nan);
 }
 
 void bl_check_en_json(bl_json *j, const bl_check_result *r) {
@@ -79,6 +99,12 @@ void bl_check_en_json(bl_json *j, const bl_check_result *r) {
     bl_json_num(j, "dyn", d->dyn);
     bl_json_num(j, "lm71", d->lm71);
     bl_json_str(j, "governing", d->governing ? "lm71" : "dyn");
+    bl_json_str(j, "train", d->dyn_train);
+    if (k == 3) {
+      bl_json_num(j, "dyn_min", d->dyn_min); /* least R(0, t) of the live load */
+      bl_json_num(j, "dead", e->R_dead);     /* rhoA g L / 2 (lower-bound rhoA with the bounds) */
+      bl_json_bool(j, "uplift", d->dyn_min + e->R_dead < 0);
+    }
     bl_json_end(j);
   }
   bl_json_end(j);
@@ -161,13 +187,17 @@ void bl_check_en_report(FILE *f, const bl_check_result *const *r, int n) {
              "| φ'' (track irregularities) | %.4f | Annex C, eq. (C.2), α = 1 for v > 22 m/s |\n"
              "| 1 + φ''/2 | %.4f | 6.4.6.5(3) |\n\n",
           e->L_phi, e->Phi2, e->Phi3, e->phi_pp, e->phi_pp_factor);
-  fprintf(f, "Per train, the factor on the static load effect of 6.4.6.5(3) is 1 + φ'dyn + φ''/2:\n\n"
-             "| solver | train | φ'dyn | 1 + φ'dyn + φ''/2 |\n|---|---|---:|---:|\n");
+  fprintf(f, "Per train and load effect, the factor on the static load effect of 6.4.6.5(3) is 1 + φ'dyn + "
+             "φ''/2 (the moment and reaction from the modal solution with the mode-acceleration correction, "
+             "bridge-only; — where not computed):\n\n"
+             "| solver | train | φ'dyn (w) | 1 + φ'dyn + φ''/2 | φ'dyn (M) | φ'dyn (V, R) | least R(0) [kN] |\n"
+             "|---|---|---:|---:|---:|---:|---:|\n");
   for (int s = 0; s < n; s++)
     for (int i = 0; i < r[s]->ntrains; i++) {
       const bl_check_train *t = &r[s]->trains[i];
-      fprintf(f, "| %s | %s | %.4f | %.4f |\n", r[s]->solver_name, t->name, t->phi_dyn,
-              1.0 + t->phi_dyn + 0.5 * e->phi_pp);
+      fprintf(f, "| %s | %s | %.4f | %.4f |", r[s]->solver_name, t->name, t->phi_dyn, 1.0 + t->phi_dyn + 0.5 * e->phi_pp);
+      if (t->forces) fprintf(f, " %.4f | %.4f | %.1f |\n", t->phi_dyn_M, t->phi_dyn_R, 1e-3 * t->R_min);
+      else fprintf(f, " — | — | — |\n");
     }
   fprintf(f, "\n## Design envelope (EN 1991-2:2003 6.4.6.5(3))\n\n");
   for (int s = 0; s < n; s++) {
@@ -175,11 +205,31 @@ void bl_check_en_report(FILE *f, const bl_check_result *const *r, int n) {
     const bl_check_design_effect *w = &q->design[0];
     if (!w->computed) continue;
     fprintf(f, "%s, deflection: max{(1 + φ'dyn + φ''/2) · w_static(HSLM or real train), Φ3 · α · max(LM71, SW/0)} "
-               "= max{%.4f mm (%s), %.4f mm} → **%s** governs (α = %g; LM71 %.4f mm, SW/0 %.4f mm static). "
-               "Bending moment, shear and support reactions (φ'dyn per load effect with the mode-acceleration "
-               "correction) are not computed in this version: null in the JSON.\n\n",
+               "= max{%.4f mm (%s), %.4f mm} → **%s** governs (α = %g; LM71 %.4f mm, SW/0 %.4f mm static).\n\n",
             r[s]->solver_name, 1e3 * w->dyn, w->dyn_train, 1e3 * w->lm71, w->governing ? "Φ3 · LM71" : "the dynamic value",
             q->alpha, 1e3 * q->w_lm71, 1e3 * q->w_sw0);
+    if (!q->design[1].computed) {
+      fprintf(f, "%s: bending moment, shear and support reactions are computed on the bridge-only model only (the "
+                 "interaction solvers' modal structure has no force recovery yet): null in the JSON.\n\n",
+              r[s]->solver_name);
+      continue;
+    }
+    fprintf(f, "%s, per load effect (static LM71 and SW/0 with α = 1; the governing case in bold):\n\n"
+               "| effect | (1 + φ'dyn + φ''/2) · static | train | Φ3 · α · max(LM71, SW/0) | LM71 | SW/0 | governing |\n"
+               "|---|---:|---|---:|---:|---:|---|\n", r[s]->solver_name);
+    static const char *const name[3] = {"w [mm]", "M(L/2) [kN m]", "V next to the support = R(0) [kN]"};
+    const double u[3] = {1e3, 1e-3, 1e-3}, lm[3] = {q->w_lm71, q->M_lm71, q->R_lm71}, sw[3] = {q->w_sw0, q->M_sw0, q->R_sw0};
+    for (int k = 0; k < 3; k++) {
+      const bl_check_design_effect *d = &q->design[k == 2 ? 3 : k];
+      fprintf(f, "| %s | %s%.4g%s | %s | %s%.4g%s | %.4g | %.4g | %s |\n", name[k], d->governing ? "" : "**",
+              u[k] * d->dyn, d->governing ? "" : "**", d->dyn_train, d->governing ? "**" : "", u[k] * d->lm71,
+              d->governing ? "**" : "", u[k] * lm[k], u[k] * sw[k], d->governing ? "Φ3 · α · LM71/SW0" : "dynamic");
+    }
+    fprintf(f, "\nLeast support reaction R(0) of the live load over trains and speeds: %.1f kN; the dead load of the "
+               "bridge's mass (ρA g L/2 = %.1f kN, %s) holds it down with %.1f kN: **%s**.\n\n",
+            1e-3 * q->design[3].dyn_min, 1e-3 * q->R_dead, q->mass_bounds ? "lower-bound ρA" : "the model's ρA",
+            1e-3 * (q->design[3].dyn_min + q->R_dead),
+            q->design[3].dyn_min + q->R_dead < 0 ? "uplift at the support" : "no uplift");
   }
   fprintf(f, "## Deformation (EN 1990 A2.4.4.2.3)\n\nDeflection under α · Φ3 · LM71: %.4f mm against L/600 = %.4f "
              "mm: %s. Deck-end rotation under α · Φ3 · LM71: %.3e rad (the limit of A2.4.4.2.3 was not confirmed "

@@ -46,6 +46,7 @@ void bl_check_json_keys(bl_json *jp, const bl_check_result *r) {
     bl_json_num(&j, "v_w_max", t->v_w_max);
     bl_json_num(&j, "w_static", t->w_static);
     bl_json_num(&j, "phi_dyn", t->phi_dyn);
+    bl_check_train_forces_json(&j, t); /* bridge-only: M, R and their phi'dyn (null otherwise) */
     /* an interrupted check: the values of this train cover only the speeds done */
     bl_json_bool(&j, "complete", t->ndone >= t->nspeeds);
     bl_json_int(&j, "speeds_done", t->ndone);

@@ -59,6 +59,11 @@ static void push_result(lua_State *L, const bl_check_result *r, int cancelled) {
     setnum(L, "v_w_max", t->v_w_max);
     setnum(L, "w_static", t->w_static);
     setnum(L, "phi_dyn", t->phi_dyn);
+    if (t->forces) {
+      setnum(L, "M_static", t->M_static), setnum(L, "M_max", t->M_max), setnum(L, "phi_dyn_M", t->phi_dyn_M);
+      setnum(L, "R_static", t->R_static), setnum(L, "R_max", t->R_max), setnum(L, "phi_dyn_R", t->phi_dyn_R);
+      setnum(L, "R_min", t->R_min);
+    }
     lua_createtable(L, t->ndone, 0);
     int k = 0;
     for (int s = 0; s < t->nspeeds; s++) {

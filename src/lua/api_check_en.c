@@ -75,6 +75,7 @@ void bl_api_check_en_push(lua_State *L, const bl_check_result *r) {
     } else {
       lua_createtable(L, 0, 3);
       num(L, "dyn", d->dyn), num(L, "lm71", d->lm71);
+      if (k == 3) num(L, "dyn_min", d->dyn_min), num(L, "dead", e->R_dead);
       lua_pushstring(L, d->governing ? "lm71" : "dyn");
       lua_setfield(L, -2, "governing");
     }

@@ -190,13 +190,22 @@ static int run(const bl_ml_plan *p, double v, double dt, bl_ml_peaks *out, bl_ml
   if (nsteps > 200000000L)
     return bl_error_set(err, BL_EINVAL, "time step dt = %g s gives %ld steps at v = %g m/s (too many)", dt, nsteps,
                         v);
-  double *buf = malloc(sizeof(double) * (size_t)nm * 5);
+  double *buf = malloc(sizeof(double) * (size_t)nm * (fo ? 8 : 5));
   nj_coef *cf = malloc(sizeof(nj_coef) * (size_t)nm);
   if (!buf || !cf) return free(buf), free(cf), bl_error_set(err, BL_ENOMEM, "out of memory (moving-load run)");
   double *q = buf, *qd = buf + nm, *qdd = buf + 2 * nm, *p0 = buf + 3 * nm, *p1 = buf + 4 * nm;
   for (int n = 0; n < nm; n++) {
     cf[n] = nj_coefficients(p->omega[n], p->zeta_n[n], dt);
     q[n] = qd[n] = 0.0;
+  }
+  /* forces: per mode EI k^2 sin(k L/2), EI k^3 (k = n pi / L) and 1 / omega^2 */
+  double *cM = buf + 5 * nm, *cR = buf + 6 * nm, *iw2 = buf + 7 * nm;
+  bl_ml_win win = {0};
+  for (int n = 0; fo && n < nm; n++) {
+    const double k = (n + 1) * M_PI / p->L;
+    cM[n] = p->EI * k * k * ((n & 1) ? 0.0 : ((n >> 1) & 1 ? -1.0 : 1.0)); /* sin((n+1) pi/2) */
+    cR[n] = p->EI * k * k * k;
+    iw2[n] = corr ? 1.0 / (p->omega[n] * p->omega[n]) : 0.0;
   }
   load_at(p, 0.0, p0);
   /* running maxima per span (one span: the whole deck); points are visited
@@ -220,11 +229,10 @@ static int run(const bl_ml_plan *p, double v, double dt, bl_ml_peaks *out, bl_ml
       /* mode-acceleration: the exact static forces of the loads at s plus the
        * modes' dynamic part q_n - F_n / omega_n^2 (F_n per unit modal mass) */
       double Ms = 0, Rs = 0, dM = 0, dR = 0;
-      if (corr) bl_ml_static_forces_at(p, v * dt * (double)j, &Ms, &Rs);
+      if (corr) bl_ml_static_forces_win(p, v * dt * (double)j, &win, &Ms, &Rs);
       for (int n = 0; n < nm; n++) {
-        const double k = (n + 1) * M_PI / p->L, qd_ = q[n] - (corr ? p1[n] / (p->omega[n] * p->omega[n]) : 0.0);
-        dM += p->EI * k * k * ((n & 1) ? 0.0 : ((n >> 1) & 1 ? -1.0 : 1.0)) * qd_; /* sin((n+1) pi/2) */
-        dR += p->EI * k * k * k * qd_;
+        const double qd_ = q[n] - p1[n] * iw2[n];
+        dM += cM[n] * qd_, dR += cR[n] * qd_;
       }
       const double M = Ms + dM, R = Rs + dR;
       if (fabs(M) > fo->M_mid) fo->M_mid = fabs(M);

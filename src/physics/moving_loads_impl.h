@@ -33,5 +33,12 @@ struct bl_ml_plan {
 /* static bending moment at midspan and support reaction at x = 0 of the
  * axles on the span with the leading axle at s (moving_loads_forces.c; one span) */
 void bl_ml_static_forces_at(const bl_ml_plan *p, double s, double *M_mid, double *R_0);
+/* the same for s that grows from call to call (*w zeroed at the start), in
+ * O(1) per call from running sums over the axles on each half span */
+typedef struct bl_ml_win {
+  int k0, kh, k1;     /* axles k0 <= k < kh on the second half, kh <= k < k1 on the first */
+  double S1, D1, S2, D2; /* sum P_k and sum P_k d_k over each */
+} bl_ml_win;
+void bl_ml_static_forces_win(const bl_ml_plan *p, double s, bl_ml_win *w, double *M_mid, double *R_0);
 
 #endif

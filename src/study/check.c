@@ -113,6 +113,22 @@ static void train_maxima(bl_check_train *t) {
   }
   t->phi_dyn = t->ndone && t->w_static > 0 ? t->w_max / t->w_static - 1.0 : NAN;
   if (!t->ndone) t->a_max = t->w_max = NAN;
+  t->M_max = t->v_M = t->R_max = t->v_R = t->R_min = t->v_R_min = NAN;
+  t->phi_dyn_M = t->phi_dyn_R = NAN;
+  if (!t->forces) return;
+  for (int i = 0; i < t->nspeeds; i++) {
+    const bl_check_speed *s = &t->rows[i];
+    if (!s->done) continue;
+    if (isnan(t->M_max) || s->M > t->M_max) t->M_max = s->M, t->v_M = s->v;
+    if (isnan(t->R_max) || s->R > t->R_max) t->R_max = s->R, t->v_R = s->v;
+    if (isnan(t->R_min) || s->R_min < t->R_min) t->R_min = s->R_min, t->v_R_min = s->v;
+  }
+  bl_check_forces_factors(t);
+}
+
+void bl_check_forces_factors(bl_check_train *t) {
+  t->phi_dyn_M = t->M_static > 0 ? t->M_max / t->M_static - 1.0 : NAN;
+  t->phi_dyn_R = t->R_static > 0 ? t->R_max / t->R_static - 1.0 : NAN;
 }
 
 void bl_check_envelope(bl_check_result *r) {
@@ -166,6 +182,8 @@ static int run_bridge(const bl_model *m, const bl_train *tr, const bl_check_opts
   int rc = bl_ml_plan_new(m, tr, r->f_lim_Hz, r->zeta_bridge + r->delta_zeta, r->npoints, &plan, err);
   if (rc) return rc;
   r->nmodes = bl_ml_nmodes(plan);
+  t->forces = 1;
+  bl_ml_static_forces(plan, &t->M_static, &t->R_static);
   rc = bl_ml_static(plan, &t->w_static, &t->x_static, err);
   if (rc) {
     bl_ml_plan_free(plan);
@@ -181,14 +199,17 @@ static int run_bridge(const bl_model *m, const bl_train *tr, const bl_check_opts
     stop = first_rc;
     if (stop || cancelled(o)) continue;
     bl_ml_peaks pk;
+    bl_ml_forces fo;
     bl_error e;
     bl_error_clear(&e);
-    int rci = bl_ml_run(plan, t->rows[i].v, 0, &pk, &e);
+    /* the forces with the mode-acceleration correction in the same run */
+    int rci = bl_ml_run_forces(plan, t->rows[i].v, 0, 1, &pk, &fo, &e);
 #pragma omp critical(bl_check)
     {
       if (rci == 0) {
         bl_check_speed *s = &t->rows[i];
         s->w = pk.w_max, s->x_w = pk.x_w, s->a = pk.a_max, s->x_a = pk.x_a, s->done = 1;
+        s->M = fo.M_mid, s->R = fo.R_max, s->R_min = fo.R_min;
         s->kx = s->cx = NAN;
         done++;
         prog_cb(pg, done, t->nspeeds);
@@ -273,7 +294,7 @@ static int run_interaction(const bl_model *mt, const bl_check_opts *o, bl_check_
       const bl_spectrum_row *row = &sp.rows[i];
       if (!row->done) continue;
       t->rows[i] = (bl_check_speed){row->v, row->w.value, row->w.x, row->af.value, row->af.x,
-                                    ks.kx[i], ks.cx[i], ks.converged[i] ? ks.iter[i] : -1, 1};
+                                    ks.kx[i], ks.cx[i], ks.converged[i] ? ks.iter[i] : -1, 1, NAN, NAN, NAN};
     }
     pg->base += sp.ndone;
     bl_spectrum_free(&sp);
@@ -284,7 +305,8 @@ static int run_interaction(const bl_model *mt, const bl_check_opts *o, bl_check_
     for (int i = 0; i < sp.n && i < t->nspeeds; i++) {
       const bl_spectrum_row *row = &sp.rows[i];
       if (!row->done) continue;
-      t->rows[i] = (bl_check_speed){row->v, row->w.value, row->w.x, row->af.value, row->af.x, NAN, NAN, 0, 1};
+      t->rows[i] = (bl_check_speed){row->v, row->w.value, row->w.x, row->af.value, row->af.x, NAN, NAN, 0, 1,
+                                    NAN, NAN, NAN};
     }
     pg->base += sp.ndone;
     bl_spectrum_free(&sp);
@@ -310,7 +332,7 @@ static int run_interaction(const bl_model *mt, const bl_check_opts *o, bl_check_
       qsort(wv, (size_t)o->nseeds, sizeof *wv, cmp_double);
       qsort(av, (size_t)o->nseeds, sizeof *av, cmp_double);
       t->rows[i] = (bl_check_speed){v[i], bl_quantile_type7(wv, o->nseeds, p), NAN,
-                                    bl_quantile_type7(av, o->nseeds, p), NAN, NAN, NAN, 0, 1};
+                                    bl_quantile_type7(av, o->nseeds, p), NAN, NAN, NAN, 0, 1, NAN, NAN, NAN};
     }
     free(wv);
     pg->base += (int)res.ndone;

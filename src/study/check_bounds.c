@@ -53,6 +53,7 @@ static void take_worse(bl_check_result *r, const bl_check_result *u) {
       }
       if (t->w > s->w) s->w = t->w, s->x_w = t->x_w;
       if (t->a > s->a) s->a = t->a, s->x_a = t->x_a;
+      s->M = fmax(s->M, t->M), s->R = fmax(s->R, t->R), s->R_min = fmin(s->R_min, t->R_min);
     }
   bl_check_envelope(r);
 }
@@ -69,6 +70,9 @@ static void merge_refined(bl_check_result *r, const bl_check_result *u) {
     }
     if (!isnan(b->a) && (isnan(a->a) || b->a > a->a)) a->a = b->a, a->v_a = b->v_a;
     if (!isnan(b->w) && (isnan(a->w) || b->w > a->w)) a->w = b->w, a->v_w = b->v_w;
+    if (!isnan(b->M) && (isnan(a->M) || b->M > a->M)) a->M = b->M, a->v_M = b->v_M;
+    if (!isnan(b->R) && (isnan(a->R) || b->R > a->R)) a->R = b->R, a->v_R = b->v_R;
+    if (!isnan(b->R_min) && (isnan(a->R_min) || b->R_min < a->R_min)) a->R_min = b->R_min, a->v_R_min = b->v_R_min;
     a->evals += b->evals;
   }
 }
@@ -88,6 +92,7 @@ int bl_check_run(const bl_model *m, const bl_train *trains, int ntrains, const b
   if (o->en.mass_bounds_off || !split) {
     int rc = sweep(m, trains, ntrains, o, r, err);
     if (r->ntrains) {
+      r->en.R_dead = BL_CHECK_G * m->bridge.rhoA * 0.5 * m->bridge.L;
       r->en.rhoA_structure = m->bridge.rhoA - m->bridge.rhoA_ballast - m->bridge.rhoA_track;
       snprintf(r->en.note + strlen(r->en.note), sizeof r->en.note - strlen(r->en.note), "%s%s",
                r->en.note[0] ? "; " : "",
@@ -131,6 +136,7 @@ int bl_check_run(const bl_model *m, const bl_train *trains, int ntrains, const b
   }
   bl_model_free(&mb);
   r->en.mass_bounds = 1;
+  r->en.R_dead = BL_CHECK_G * lo * 0.5 * m->bridge.L;
   r->en.bound[0] = b0, r->en.bound[1] = b1;
   r->en.rhoA_structure = m->bridge.rhoA - m->bridge.rhoA_ballast - m->bridge.rhoA_track;
   return rc;

@@ -6,8 +6,14 @@
  *    is >= Phi2, the safe side when the maintenance is not specified.  SW/0
  *    is included on the safe side (it is the load model for continuous
  *    beams, 6.3.3; on a simply supported span it can only add).
- *  - M, V, R: not computed (the beam model gives no modal forces with the
- *    mode-acceleration correction yet): null, said in check.md.
+ *  - M (at midspan), V (next to the support) and R (support reaction at
+ *    x = 0), bridge-only: the same rule with phi'dyn per load effect
+ *    (bl_check_train.phi_dyn_M, phi_dyn_R: the dynamic maxima with the
+ *    mode-acceleration correction over the static maxima of the train),
+ *    lm71 = Phi3 alpha max(LM71, SW/0) of that effect.  For the simply
+ *    supported beam the shear next to the support equals R(0), so V and R
+ *    carry the same numbers; R also keeps the least dynamic R(0, t)
+ *    (uplift of the live load).  Solvers 1/2: not computed (null).
  *  - deformation (EN 1990 A2.4.4.2.3 as read in the issue; no public coding
  *    found): deflection alpha Phi3 w(LM71) against L/600, deck-end rotation
  *    alpha Phi3 theta(LM71) (its limit not confirmed: NaN). */
@@ -18,24 +24,40 @@
 #include "ballast/en1991_lm71.h"
 #include "check_internal.h"
 
+/* one effect: dyn over the trains from their static value and phi'dyn
+ * (k = 0: w, 1: M, 2: R), against the load models' value lm */
+static void design_effect(const bl_check_result *r, int k, double lm, bl_check_design_effect *d) {
+  const bl_check_en *e = &r->en;
+  memset(d, 0, sizeof *d);
+  d->dyn = d->dyn_min = NAN;
+  for (int i = 0; i < r->ntrains; i++) {
+    const bl_check_train *t = &r->trains[i];
+    if (!t->ndone || (k && !t->forces)) continue;
+    const double st = k == 0 ? t->w_static : k == 1 ? t->M_static : t->R_static;
+    const double phi = k == 0 ? t->phi_dyn : k == 1 ? t->phi_dyn_M : t->phi_dyn_R;
+    if (!(st > 0) || isnan(phi)) continue;
+    const double v = (1.0 + phi + 0.5 * e->phi_pp) * st;
+    if (isnan(d->dyn) || v > d->dyn) d->dyn = v, snprintf(d->dyn_train, sizeof d->dyn_train, "%s", t->name);
+    if (k == 2 && (isnan(d->dyn_min) || t->R_min < d->dyn_min)) d->dyn_min = t->R_min;
+  }
+  d->lm71 = e->Phi3 * e->alpha * lm;
+  d->computed = !isnan(d->dyn);
+  d->governing = !d->computed || d->lm71 >= d->dyn;
+}
+
 void bl_check_design(const bl_model *m, const bl_check_en_opts *o, bl_check_result *r) {
   bl_check_en *e = &r->en;
   const double L = m->bridge.L, EI = m->bridge.EI;
   e->alpha = o->alpha > 0 ? o->alpha : 1.0;
   bl_en_lm71_max(L, EI, r->npoints, 0, &e->w_lm71, &e->theta_lm71);
   bl_en_lm71_max(L, EI, r->npoints, 1, &e->w_sw0, &e->theta_sw0);
-  memset(e->design, 0, sizeof e->design);
-  bl_check_design_effect *w = &e->design[0];
-  w->dyn = NAN;
-  for (int i = 0; i < r->ntrains; i++) {
-    const bl_check_train *t = &r->trains[i];
-    if (!t->ndone || !(t->w_static > 0)) continue;
-    const double d = (1.0 + t->phi_dyn + 0.5 * e->phi_pp) * t->w_static;
-    if (isnan(w->dyn) || d > w->dyn) w->dyn = d, snprintf(w->dyn_train, sizeof w->dyn_train, "%s", t->name);
-  }
-  w->lm71 = e->Phi3 * e->alpha * fmax(e->w_lm71, e->w_sw0);
-  w->computed = !isnan(w->dyn);
-  w->governing = !w->computed || w->lm71 >= w->dyn;
+  bl_en_lm71_forces(L, 0, &e->M_lm71, &e->R_lm71);
+  bl_en_lm71_forces(L, 1, &e->M_sw0, &e->R_sw0);
+  design_effect(r, 0, fmax(e->w_lm71, e->w_sw0), &e->design[0]);
+  design_effect(r, 1, fmax(e->M_lm71, e->M_sw0), &e->design[1]);
+  design_effect(r, 2, fmax(e->R_lm71, e->R_sw0), &e->design[3]);
+  e->design[2] = e->design[3]; /* V next to the support = R(0) */
+  e->design[2].dyn_min = NAN;
   e->def_w = e->alpha * e->Phi3 * e->w_lm71;
   e->def_w_limit = L / 600.0;
   e->def_theta = e->alpha * e->Phi3 * e->theta_lm71;

@@ -6,9 +6,13 @@
 
 #include "ballast/check.h"
 
+#define BL_CHECK_G 9.81 /* gravity for the dead-load reaction [m/s^2] */
+
 int bl_check_run_once(const bl_model *m, const bl_train *trains, int ntrains, const bl_check_opts *o,
                       bl_check_result *r, bl_error *err);
 void bl_check_envelope(bl_check_result *r);
+/* phi'dyn of M and R of a train from its force maxima and static forces */
+void bl_check_forces_factors(bl_check_train *t);
 /* the model of one train for the interaction solvers (its cars, vehicle, approach, irregularity)
  * with bridge.zeta = zeta (the structural damping plus delta zeta when applied) */
 int bl_check_model_for_train(const bl_model *m, const bl_train *tr, const bl_check_opts *o, int dynamic,

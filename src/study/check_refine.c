@@ -7,7 +7,9 @@
  * speeds (clamped to the checked range) until the bracket is at most
  * BL_CHECK_REFINE_TOL = 0.05 m/s wide; the refined peak is the largest
  * value seen, the grid point included (so refining never lowers a peak).
- * Bridge-only: bl_ml_run on the train's plan; solvers 1/2: one-speed
+ * Bridge-only: bl_ml_run_forces on the train's plan (the forces M(L/2),
+ * R(0) of every refinement run join the train's force maxima: the moment's
+ * maximum sits next to the deflection's); solvers 1/2: one-speed
  * spectra of the train's solver with the check's low-pass.  With irregular
  * track (seeds, fractiles) the maxima are not refined (noted). */
 #include <math.h>
@@ -27,12 +29,20 @@ typedef struct evaluator {
   bl_spectrum_opts so;
 } evaluator;
 
-/* max|w| [m] and max|a| [m/s^2] of one crossing at v */
-static int eval_at(const evaluator *ev, double v, double *w, double *a, bl_error *err) {
+/* the force extremes of pk's runs with one more run at v */
+static void keep_forces(bl_check_peak *pk, double v, const bl_ml_forces *fo) {
+  if (isnan(pk->M) || fo->M_mid > pk->M) pk->M = fo->M_mid, pk->v_M = v;
+  if (isnan(pk->R) || fo->R_max > pk->R) pk->R = fo->R_max, pk->v_R = v;
+  if (isnan(pk->R_min) || fo->R_min < pk->R_min) pk->R_min = fo->R_min, pk->v_R_min = v;
+}
+
+/* max|w| [m] and max|a| [m/s^2] of one crossing at v (bridge-only: its forces into pk) */
+static int eval_at(const evaluator *ev, double v, double *w, double *a, bl_check_peak *pk, bl_error *err) {
   if (ev->plan) {
-    bl_ml_peaks pk;
-    int rc = bl_ml_run(ev->plan, v, 0, &pk, err);
-    if (!rc) *w = pk.w_max, *a = pk.a_max;
+    bl_ml_peaks p;
+    bl_ml_forces fo;
+    int rc = bl_ml_run_forces(ev->plan, v, 0, 1, &p, &fo, err);
+    if (!rc) *w = p.w_max, *a = p.a_max, keep_forces(pk, v, &fo);
     return rc;
   }
   bl_spectrum sp;
@@ -47,10 +57,10 @@ static int eval_at(const evaluator *ev, double v, double *w, double *a, bl_error
 static int golden(const evaluator *ev, int what, double lo, double hi, bl_check_peak *pk, int *evals, bl_error *err) {
   const double g = 0.5 * (sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), w, a, f1, f2;
-  int rc = eval_at(ev, x1, &w, &a, err);
+  int rc = eval_at(ev, x1, &w, &a, pk, err);
   if (rc) return rc;
   f1 = what ? w : a;
-  if ((rc = eval_at(ev, x2, &w, &a, err))) return rc;
+  if ((rc = eval_at(ev, x2, &w, &a, pk, err))) return rc;
   f2 = what ? w : a;
   *evals += 2;
   pk->v = pk->v_grid, pk->value = pk->grid;
@@ -63,7 +73,7 @@ static int golden(const evaluator *ev, int what, double lo, double hi, bl_check_
     } else {        /* in [x1, hi] */
       lo = x1, x1 = x2, f1 = f2, x = x2 = lo + g * (hi - lo);
     }
-    if ((rc = eval_at(ev, x, &w, &a, err))) return rc;
+    if ((rc = eval_at(ev, x, &w, &a, pk, err))) return rc;
     const double f = what ? w : a;
     (*evals)++;
     if (x == x1) f1 = f;
@@ -92,7 +102,7 @@ static void find_peaks(const bl_check_train *t, int mode, bl_check_refined *ref)
         ref->nskipped++;
         continue;
       }
-      ref->peak[ref->npeaks++] = (bl_check_peak){what, s->v, f, s->v, f};
+      ref->peak[ref->npeaks++] = (bl_check_peak){what, s->v, f, s->v, f, NAN, NAN, NAN, NAN, NAN, NAN};
     }
   }
 }
@@ -121,10 +131,14 @@ static int refine_train(const evaluator *ev, const bl_check_result *r, bl_check_
   }
   ref->evals = evals;
   ref->a = ref->v_a = ref->w = ref->v_w = NAN;
+  ref->M = ref->v_M = ref->R = ref->v_R = ref->R_min = ref->v_R_min = NAN;
   for (int i = 0; i < ref->npeaks; i++) {
     const bl_check_peak *pk = &ref->peak[i];
     if (pk->what == 0 && (isnan(ref->a) || pk->value > ref->a)) ref->a = pk->value, ref->v_a = pk->v;
     if (pk->what == 1 && (isnan(ref->w) || pk->value > ref->w)) ref->w = pk->value, ref->v_w = pk->v;
+    if (!isnan(pk->M) && (isnan(ref->M) || pk->M > ref->M)) ref->M = pk->M, ref->v_M = pk->v_M;
+    if (!isnan(pk->R) && (isnan(ref->R) || pk->R > ref->R)) ref->R = pk->R, ref->v_R = pk->v_R;
+    if (!isnan(pk->R_min) && (isnan(ref->R_min) || pk->R_min < ref->R_min)) ref->R_min = pk->R_min, ref->v_R_min = pk->v_R_min;
   }
   if (first_rc) {
     if (err) *err = first_err;
@@ -189,6 +203,11 @@ void bl_check_apply_refined(bl_check_result *r) {
     if (!isnan(t->ref.a) && t->ref.a > t->a_max) t->a_max = t->ref.a, t->v_a_max = t->ref.v_a;
     if (!isnan(t->ref.w) && t->ref.w > t->w_max) t->w_max = t->ref.w, t->v_w_max = t->ref.v_w;
     t->phi_dyn = t->w_static > 0 ? t->w_max / t->w_static - 1.0 : NAN;
+    if (!t->forces) continue;
+    if (!isnan(t->ref.M) && t->ref.M > t->M_max) t->M_max = t->ref.M, t->v_M = t->ref.v_M;
+    if (!isnan(t->ref.R) && t->ref.R > t->R_max) t->R_max = t->ref.R, t->v_R = t->ref.v_R;
+    if (!isnan(t->ref.R_min) && t->ref.R_min < t->R_min) t->R_min = t->ref.R_min, t->v_R_min = t->ref.v_R_min;
+    bl_check_forces_factors(t);
   }
   if (!any) return;
   for (int i = 0; i < r->ntrains; i++) {

@@ -6,7 +6,11 @@
  *    forces with 3 modes are P L / 4 and P within 0.5 %;
  *  - at 60 m/s the mode-acceleration moment with 3 modes agrees with the
  *    plain modal sum of 100 modes (truncation ~0.4 %) within 1 %, and much
- *    closer to it than the plain sum of 3 modes (what the correction is for). */
+ *    closer to it than the plain sum of 3 modes (what the correction is for);
+ *  - a train of 8 axles (two cars, bogies 3 m apart) at 0.5 m/s: the
+ *    mode-acceleration forces (the static part from running sums over the
+ *    half spans) agree with the direct static maxima within 0.5 %, and the
+ *    static maxima with a brute-force scan of the influence lines. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -61,7 +65,53 @@ static void test_forces(void **state) {
   bl_model_free(&m);
 }
 
+static void test_train_quasi_static(void **state) {
+  (void)state;
+  bl_error e;
+  bl_train t;
+  assert_int_equal(bl_train_init(&t, "two", 2, &e), 0);
+  static const double off[4] = {0, 3, 14, 17}, P[4] = {170e3, 170e3, 200e3, 200e3};
+  for (int c = 0; c < 2; c++) {
+    bl_car *car = &t.cars[c];
+    car->kind = BL_CAR_LOADS, car->naxles = 4, car->length_m = c == 0 ? 20.5 : 17;
+    for (int a = 0; a < 4; a++) car->axle_off_m[a] = off[a], car->axle_load_N[a] = P[a] * (c ? 0.9 : 1.0);
+  }
+  assert_int_equal(bl_train_finish(&t, &e), 0);
+  bl_model m;
+  bl_model_defaults(&m);
+  bl_ml_plan *p = NULL;
+  assert_int_equal(bl_ml_plan_new(&m, &t, 61.0, 0.02, 11, &p, &e), 0);
+  double Ms, Rs;
+  bl_ml_static_forces(p, &Ms, &Rs);
+  /* brute force over train positions at 1 mm: the influence lines a/2 | (L - a)/2 and (L - a)/L */
+  bl_axles ax;
+  assert_int_equal(bl_train_axles(&t, &ax, &e), 0);
+  const double L = m.bridge.L;
+  double Mb = 0, Rb = 0;
+  for (double s = 0; s < L + ax.d_m[ax.n - 1]; s += 1e-3) {
+    double M = 0, R = 0;
+    for (int k = 0; k < ax.n; k++) {
+      const double a = s - ax.d_m[k];
+      if (a <= 0 || a >= L) continue;
+      M += ax.load_N[k] * 0.5 * (a <= L / 2 ? a : L - a), R += ax.load_N[k] * (L - a) / L;
+    }
+    Mb = fmax(Mb, M), Rb = fmax(Rb, R);
+  }
+  printf("static M %.6g (scan %.6g), R %.6g (scan %.6g)\n", Ms, Mb, Rs, Rb);
+  assert_true(Ms >= Mb * (1 - 1e-8) && Ms - Mb < 1e-3 * Ms && Rs >= Rb * (1 - 1e-8) && Rs - Rb < 1e-3 * Rs);
+  bl_ml_peaks pk;
+  bl_ml_forces fo;
+  assert_int_equal(bl_ml_run_forces(p, 0.5, 0, 1, &pk, &fo, &e), 0);
+  printf("0.5 m/s: M %.6g, R %.6g .. %.6g\n", fo.M_mid, fo.R_min, fo.R_max);
+  assert_true(fabs(fo.M_mid / Ms - 1) < 5e-3 && fabs(fo.R_max / Rs - 1) < 5e-3);
+  assert_true(fo.R_min > -5e-3 * Rs); /* no uplift when crawling */
+  bl_axles_free(&ax);
+  bl_ml_plan_free(p);
+  bl_train_free(&t);
+  bl_model_free(&m);
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_forces)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_forces), cmocka_unit_test(test_train_quasi_static)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

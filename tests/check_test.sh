@@ -44,6 +44,9 @@ for k in "w", "M", "V", "R":
 # hand value: Phi3 x SW/0 on 17.5 m (one 15 m block centred: 133 kN/m x (L^2/8 - 2 x 1.25^2/4) = 4987.5 kN m)
 assert abs(d["design"]["M"]["lm71"] / ((2.16 / (17.5 ** 0.5 - 0.2) + 0.73) * 4987.5e3) - 1) < 1e-9
 assert abs(d["deformation"]["w_limit"] - 17.5 / 600) < 1e-12 and d["deformation"]["end_rotation_limit"] is None
+c = d["deformation"]["comfort"]  # EN 1990 A2.4.4.3.2 at 300 km/h on 17.5 m: 0.7 x 1400 = 980
+assert c["L_over_delta_required"] == 980 and abs(c["w_limit"] - 17.5 / 980) < 1e-12 and c["ok"] is True
+assert abs(d["deformation"]["h_max"] * d["deformation"]["end_rotation"] / 0.008 - 1) < 1e-9
 assert d["refined"] is True
 assert d["mass_bounds"] is None  # the paper's rhoA is not split by default
 # issue 21: EN 1991-2:2003 factors of the 17.5 m span (hand values in tests/test_en1991_factors.c)

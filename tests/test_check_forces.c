@@ -13,7 +13,11 @@
  *    alpha scales the LM71 entry;
  *  - with mass bounds, the forces are the worse of two checks with
  *    bridge.rhoA set to each bound (max of M and R, min of R_min);
- *  - refinement never lowers the force maxima. */
+ *  - refinement never lowers the force maxima;
+ *  - deformation (EN 1990 A2.4.4.3.2, EN 1991-2 6.5.4.5.2(2)): at 300 km/h
+ *    on 17.5 m the comfort limit is L / (0.7 x 1400) = 17.857 mm against
+ *    Phi3 x LM71 = 1.272264 x 11.00698 mm = 14.0038 mm; the deck depth for
+ *    delta_H = 8 mm is 8 mm / (alpha Phi3 theta(LM71)). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -81,6 +85,11 @@ static void test_one_axle(void **state) {
   assert_true(e->design[2].dyn == e->design[3].dyn && e->design[2].lm71 == e->design[3].lm71);
   assert_true(e->design[3].dyn_min == Rmin && isnan(e->design[2].dyn_min));
   assert_rel(e->R_dead, 9.81 * 7830 * L / 2, 1e-12);
+  /* deformation */
+  assert_rel(e->comfort_req, 980, 1e-12);
+  assert_rel(e->comfort_w_limit, L / 980, 1e-12);
+  assert_rel(e->comfort_w, 14.0038e-3, 1e-5);
+  assert_rel(e->def_h_max, 8e-3 / (Phi3 * e->theta_lm71), 1e-12);
   bl_check_free(&r);
   bl_model_free(&m);
   bl_train_free(&t);

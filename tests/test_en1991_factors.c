@@ -143,16 +143,42 @@ static void test_precheck(void **state) {
   /* continuous, n0 within -> not required */
   assert_int_equal(bl_en_precheck_run(160, 17.5, 6.75, NAN, 1, &pc, &err), 0);
   assert_int_equal(pc.dynamic_required, 0);
-  /* nT = 9 Hz > 1.2 x 6.75 = 8.1 Hz: Annex F, not coded -> required, said */
+  /* nT = 9 Hz > 1.2 x 6.75 = 8.1 Hz: Annex F; without mass and damping -> required, said */
   assert_int_equal(bl_en_precheck_run(160, 17.5, 6.75, 9.0, 0, &pc, &err), 0);
   assert_int_equal(pc.dynamic_required, 1);
   assert_non_null(strstr(pc.reason, "Annex F"));
+  /* with the paper's mass 7830 kg/m and 1.343 %: Table F.1, span class 17.5 m, zeta 1 %, m >= 7 t/m: 6.33 m;
+   * 160 km/h: v/n0 = 44.44/6.75 = 6.584 m > 6.33 -> required; 150 km/h: 41.67/6.75 = 6.173 m <= 6.33 -> not */
+  assert_int_equal(bl_en_precheck_run_f(160, 17.5, 6.75, 9.0, 0, 7830, 1.343, &pc, &err), 0);
+  assert_int_equal(pc.dynamic_required, 1);
+  assert_non_null(strstr(pc.reason, "6.33"));
+  assert_int_equal(bl_en_precheck_run_f(150, 17.5, 6.75, 9.0, 0, 7830, 1.343, &pc, &err), 0);
+  assert_int_equal(pc.dynamic_required, 0);
+  assert_non_null(strstr(pc.reason, "Annex F's conditions"));
   /* L = 3 m: Figure 6.10 gives no limits -> required */
   assert_int_equal(bl_en_precheck_run(160, 3.0, 30.0, NAN, 0, &pc, &err), 0);
   assert_int_equal(pc.dynamic_required, 1);
   assert_int_equal(pc.limits_defined, 0);
   assert_int_equal(bl_en_precheck_run(0, 17.5, 6.75, NAN, 0, &pc, &err), BL_EINVAL);
   assert_non_null(strstr(err.msg, "0 km/h"));
+}
+
+/* Annex F, Tables F.1 / F.2 (the cells read by hand from the tables in en1991_annexf.c) */
+static void test_annex_f(void **state) {
+  (void)state;
+  bl_en_annex_f_cell c;
+  assert_true(bl_en_annex_f_lim(17.5, 7830, 1.343, 3.5, &c) == 6.33);
+  assert_true(c.table == 1 && c.L == 17.5 && c.zeta == 1 && c.m == 7000);
+  assert_true(bl_en_annex_f_lim(12.5, 10000, 2.0, 3.5, &c) == 5.24 && c.zeta == 2);
+  assert_true(bl_en_annex_f_lim(12.5, 10000, 2.0, 5.0, &c) == 5.36 && c.table == 2);
+  /* the safe side: span 14.9 m -> class 12.5 m, zeta 1.9 % -> 1 %, 9.9 t/m -> 9 t/m: 3.58 */
+  assert_true(bl_en_annex_f_lim(14.9, 9900, 1.9, 3.5, NULL) == 3.58);
+  /* the largest classes hold beyond: L = 60 m, m = 80 t/m -> 18.33 */
+  assert_true(bl_en_annex_f_lim(60, 80000, 1.0, 3.5, NULL) == 18.33);
+  /* outside: L < 5 m, m < 5 t/m, zeta below the tabulated, an empty cell */
+  assert_true(isnan(bl_en_annex_f_lim(4.0, 10000, 2, 3.5, NULL)) && isnan(bl_en_annex_f_lim(10, 4000, 2, 3.5, NULL)));
+  assert_true(isnan(bl_en_annex_f_lim(17.5, 10000, 0.5, 3.5, NULL)) && isnan(bl_en_annex_f_lim(30, 7000, 1, 3.5, NULL)));
+  assert_true(isnan(bl_en_annex_f_lim(17.5, NAN, 1, 3.5, NULL)));
 }
 
 /* HSLM-B by its definition: N forces of 170 kN at spacing d */
@@ -224,7 +250,7 @@ static void test_hslmb(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_determinant_length), cmocka_unit_test(test_phi2_phi3), cmocka_unit_test(test_phi_pp),
-      cmocka_unit_test(test_n0_limits),          cmocka_unit_test(test_precheck),  cmocka_unit_test(test_hslmb),
+      cmocka_unit_test(test_n0_limits),          cmocka_unit_test(test_annex_f), cmocka_unit_test(test_precheck),  cmocka_unit_test(test_hslmb),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

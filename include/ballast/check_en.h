@@ -90,6 +90,14 @@ typedef struct bl_check_en {
   bl_check_design_effect design[4]; /* w, M(L/2), V (next to the support), R(0); M, V, R bridge-only */
   double def_w, def_w_limit;    /* deformation: alpha Phi3 LM71 deflection [m], L/600 [m] */
   double def_theta;             /* alpha Phi3 LM71 end rotation [rad] (limit: not confirmed, NaN) */
+  double def_h_max;             /* largest depth from the bearing's axis to the deck top [m] for which
+                                 * delta_H = def_theta h <= BL_EN_DELTA_H_MAX (EN 1991-2 6.5.4.5.2(2)) */
+  /* passenger comfort, EN 1990 A2.4.4.3.2 (en1990_deform.h) at the line speed */
+  double comfort_fig;           /* (L/delta) of Figure A2.3 (NaN: outside the figure) */
+  double comfort_k, comfort_bv; /* span factor (0.7: one span), b_v [m/s^2] (1.0: very good, Table A2.9) */
+  double comfort_req;           /* max(k fig / b_v, 600) */
+  double comfort_w;             /* Phi3 x LM71 deflection with alpha = 1 [m] */
+  double comfort_w_limit;       /* L / comfort_req [m] */
   char note[640];               /* edition and rules that are not applied, "" if none */
 } bl_check_en;
 

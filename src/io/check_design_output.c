@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "ballast/check_design_output.h"
+#include "ballast/en1990_deform.h"
 
 void bl_check_en_text(FILE *f, const bl_check_result *r) {
   const bl_check_en *e = &r->en;
@@ -27,9 +28,10 @@ void bl_check_en_text(FILE *f, const bl_check_result *r) {
   if (w->computed)
     fprintf(f, "# design deflection (6.4.6.5(3)): (1 + phi'dyn + phi''/2) w_static = %.4f mm (%s), Phi3 alpha "
                "LM71/SW0 = %.4f mm (alpha %g): %s governs; deformation: alpha Phi3 LM71 %.4f mm vs L/600 = %.4f mm, "
-               "end rotation %.3e rad\n",
+               "end rotation %.3e rad (delta_H <= 8 mm up to h = %.3f m); comfort delta %.4f mm vs %.4f mm (A2.4.4.3.2)\n",
             1e3 * w->dyn, w->dyn_train, 1e3 * w->lm71, e->alpha, w->governing ? "Phi3 alpha LM71/SW0" : "the dynamic value",
-            1e3 * e->def_w, 1e3 * e->def_w_limit, e->def_theta);
+            1e3 * e->def_w, 1e3 * e->def_w_limit, e->def_theta, e->def_h_max, 1e3 * e->comfort_w,
+            1e3 * e->comfort_w_limit);
   if (e->design[1].computed)
     fprintf(f, "# design M(L/2) = %.1f kN m (%s), V = R(0) = %.1f kN (%s) (6.4.6.5(3)); least R(0) of the live load "
                "%.1f kN (dead load %.1f kN)\n", 1e-3 * fmax(e->design[1].dyn, e->design[1].lm71),
@@ -112,7 +114,19 @@ void bl_check_en_json(bl_json *j, const bl_check_result *r) {
   bl_json_num(j, "w_lm71", e->def_w);
   bl_json_num(j, "w_limit", e->def_w_limit);
   bl_json_num(j, "end_rotation", e->def_theta);
-  bl_json_num(j, "end_rotation_limit", NAN); /* not confirmed from a public source */
+  bl_json_num(j, "end_rotation_limit", NAN); /* no public source confirms a limit on the rotation itself */
+  bl_json_num(j, "delta_H_limit", BL_EN_DELTA_H_MAX);
+  bl_json_num(j, "h_max", e->def_h_max);
+  bl_json_obj(j, "comfort");
+  bl_json_num(j, "L_over_delta_fig", e->comfort_fig);
+  bl_json_num(j, "k", e->comfort_k);
+  bl_json_num(j, "b_v", e->comfort_bv);
+  bl_json_num(j, "L_over_delta_required", e->comfort_req);
+  bl_json_num(j, "w", e->comfort_w);
+  bl_json_num(j, "w_limit", e->comfort_w_limit);
+  if (isnan(e->comfort_req)) bl_json_num(j, "ok", NAN);
+  else bl_json_bool(j, "ok", e->comfort_w <= e->comfort_w_limit);
+  bl_json_end(j);
   bl_json_end(j);
   bl_json_obj(j, "precheck");
   if (e->precheck_done) {
@@ -231,11 +245,26 @@ void bl_check_en_report(FILE *f, const bl_check_result *const *r, int n) {
             1e-3 * (q->design[3].dyn_min + q->R_dead),
             q->design[3].dyn_min + q->R_dead < 0 ? "uplift at the support" : "no uplift");
   }
-  fprintf(f, "## Deformation (EN 1990 A2.4.4.2.3)\n\nDeflection under α · Φ3 · LM71: %.4f mm against L/600 = %.4f "
-             "mm: %s. Deck-end rotation under α · Φ3 · LM71: %.3e rad (the limit of A2.4.4.2.3 was not confirmed "
-             "from a public source: null). The passenger-comfort deflection limit (A2.4.4.3) is not checked. Twist "
-             "(A2.4.4.2.2) needs a 3-D model of the deck and the track: not checked by the beam model.\n",
-          1e3 * e->def_w, 1e3 * e->def_w_limit, e->def_w <= e->def_w_limit ? "met" : "exceeded", e->def_theta);
+  fprintf(f, "## Deformation (EN 1990 A2.4.4.2.3, A2.4.4.3; EN 1991-2 6.5.4.5.2)\n\nDeflection under α · Φ3 · LM71: "
+             "%.4f mm against L/600 = %.4f mm: %s. Deck-end rotation under α · Φ3 · LM71: %.3e rad; no public source "
+             "found confirms a limit on the rotation itself (null), so the deck-end limit is checked as the public "
+             "codings do, through the longitudinal displacement of the top of the deck end (EN 1991-2 6.5.4.5.2(2)): "
+             "δH = θ · h ≤ 8 mm holds for a depth h from the bearing's rotation axis to the top of the deck up to "
+             "**%.3f m** (the beam model has no h: compare with the deck). Twist (A2.4.4.2.2) needs a 3-D model of "
+             "the deck and the track: not checked by the beam model.\n\n",
+          1e3 * e->def_w, 1e3 * e->def_w_limit, e->def_w <= e->def_w_limit ? "met" : "exceeded", e->def_theta,
+          e->def_h_max);
+  if (isnan(e->comfort_req))
+    fprintf(f, "Passenger comfort (EN 1990 A2.4.4.3.2): V = %g km/h or L = %g m is outside Figure A2.3 (up to 350 "
+               "km/h and 120 m): a special study is needed (A2.4.4.3.2(6)); not checked.\n",
+            r[0]->line_speed_kmh, e->L_phi);
+  else
+    fprintf(f, "Passenger comfort (EN 1990 A2.4.4.3.2, very good comfort b_v = %.1f m/s², Table A2.9): Figure A2.3 "
+               "gives L/δ = %.0f at V = %g km/h and L = %g m; one simply supported span: × %.1f, so L/δ ≥ %.0f "
+               "(never below 600): δ ≤ %.4f mm. δ under Φ3 · LM71 (α = 1, one track) = %.4f mm: **%s**. Figure "
+               "A2.3 is read from public digitisations (the stricter of two where both give it; share/doc/check.md).\n",
+            e->comfort_bv, e->comfort_fig, r[0]->line_speed_kmh, e->L_phi, e->comfort_k, e->comfort_req,
+            1e3 * e->comfort_w_limit, 1e3 * e->comfort_w, e->comfort_w <= e->comfort_w_limit ? "met" : "exceeded");
   fprintf(f, "\n## Edition\n\nEN 1991-2:%d clause numbers.%s%s\n\n", e->edition == BL_EN_EDITION_2023 ? 2023 : 2003,
           e->note[0] ? " " : "", e->note);
 }

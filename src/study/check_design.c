@@ -14,13 +14,17 @@
  *    supported beam the shear next to the support equals R(0), so V and R
  *    carry the same numbers; R also keeps the least dynamic R(0, t)
  *    (uplift of the live load).  Solvers 1/2: not computed (null).
- *  - deformation (EN 1990 A2.4.4.2.3 as read in the issue; no public coding
- *    found): deflection alpha Phi3 w(LM71) against L/600, deck-end rotation
- *    alpha Phi3 theta(LM71) (its limit not confirmed: NaN). */
+ *  - deformation (EN 1990 A2.4.4.2.3(1) as the public codings read it):
+ *    deflection alpha Phi3 w(LM71) against L/600; deck-end rotation alpha
+ *    Phi3 theta(LM71) (no confirmed limit on the rotation itself: NaN) and
+ *    the largest deck depth for delta_H = theta h <= 8 mm (EN 1991-2
+ *    6.5.4.5.2(2)); passenger comfort (EN 1990 A2.4.4.3.2, en1990_deform.h)
+ *    at the line speed. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include "ballast/check.h"
+#include "ballast/en1990_deform.h"
 #include "ballast/en1991_lm71.h"
 #include "check_internal.h"
 
@@ -61,4 +65,12 @@ void bl_check_design(const bl_model *m, const bl_check_en_opts *o, bl_check_resu
   e->def_w = e->alpha * e->Phi3 * e->w_lm71;
   e->def_w_limit = L / 600.0;
   e->def_theta = e->alpha * e->Phi3 * e->theta_lm71;
+  e->def_h_max = e->def_theta > 0 ? BL_EN_DELTA_H_MAX / e->def_theta : NAN;
+  /* EN 1990 A2.4.4.3.2: LM71 x Phi (Phi3, the larger) with alpha = 1, one track; one simply supported span:
+   * k = 0.7; very good comfort b_v = 1.0 m/s^2 (Table A2.9, the recommended level) */
+  e->comfort_k = 0.7, e->comfort_bv = 1.0;
+  e->comfort_fig = bl_en_comfort_fig(r->line_speed_kmh, L);
+  e->comfort_req = bl_en_comfort_required(e->comfort_fig, e->comfort_k, e->comfort_bv);
+  e->comfort_w = e->Phi3 * e->w_lm71;
+  e->comfort_w_limit = L / e->comfort_req;
 }

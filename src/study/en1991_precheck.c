@@ -20,6 +20,11 @@ int bl_en_n0_limits(double L, double *lo, double *hi) {
 
 /* EN 1991-2:2003 6.4.4, Figure 6.9 */
 int bl_en_precheck_run(double V, double L, double n0, double nT, int continuous, bl_en_precheck *o, bl_error *err) {
+  return bl_en_precheck_run_f(V, L, n0, nT, continuous, NAN, NAN, o, err);
+}
+
+int bl_en_precheck_run_f(double V, double L, double n0, double nT, int continuous, double m, double zeta,
+                         bl_en_precheck *o, bl_error *err) {
   memset(o, 0, sizeof *o);
   if (!isfinite(V) || V <= 0)
     return bl_error_set(err, BL_EINVAL, "EN 1991-2 Figure 6.9 (pre-check): line speed V = %g km/h must be > 0 km/h",
@@ -58,9 +63,20 @@ int bl_en_precheck_run(double V, double L, double n0, double nT, int continuous,
     return 0;
   }
   if (isfinite(nT) && nT > 1.2 * n0) {
-    SAY("V = %g km/h <= 200 km/h, L = %g m < 40 m, n0 within Figure 6.10, nT = %.3f Hz > 1.2 n0: Figure 6.9 "
-        "leads to the (v/n0)_lim of Annex F (Tables F.1, F.2), which ballast does not code: dynamic analysis "
-        "required (safe side)", V, L, nT);
+    bl_en_annex_f_cell c;
+    const double lim = bl_en_annex_f_lim(L, m, zeta, 3.5, &c), r = V / 3.6 / n0;
+    if (isnan(lim)) {
+      SAY("V = %g km/h <= 200 km/h, L = %g m < 40 m, n0 within Figure 6.10, nT = %.3f Hz > 1.2 n0: Figure 6.9 "
+          "leads to Annex F, but m = %g kg/m, zeta = %g %% are not given or outside Table F.1: dynamic analysis "
+          "required (safe side)", V, L, nT, m, zeta);
+      return 0;
+    }
+    o->dynamic_required = r > lim;
+    SAY("V = %g km/h <= 200 km/h, L = %g m < 40 m, n0 within Figure 6.10, nT = %.3f Hz > 1.2 n0: Annex F, v/n0 = "
+        "%.3f m %s (v/n0)_lim = %.2f m (Table F.1, span class %g m, zeta %g %%, m >= %g kg/m): dynamic analysis "
+        "%s", V, L, nT, r, r > lim ? ">" : "<=", lim, c.L, c.zeta, c.m,
+        r > lim ? "required" : "not required if Annex F's conditions hold (simply supported, carefully "
+                               "maintained track: Phi2, alpha >= 1, axle loads spread over >= 2.5 m)");
     return 0;
   }
   SAY("V = %g km/h <= 200 km/h, L = %g m < 40 m, n0 within Figure 6.10, %s: dynamic analysis required "

@@ -72,7 +72,12 @@ C.near(rb.factors.Phi3, 2.16 / (math.sqrt(17.5) - 0.2) + 0.73, 1e-12, "Phi3 of 1
 C.eq(rb.precheck.dynamic_required, true, "pre-check: 160 km/h, L < 40 m, nT unknown")
 C.eq(rb.mass_bounds, false, "no split: no bounds")
 C.near(rb.deformation.w_limit, 17.5 / 600, 1e-15, "L/600")
-C.eq(rb.design.M, false, "M not computed")
+-- the forces of the bridge-only check (issue 21 step 3; they were not computed before)
+C.truthy(rb.design.M.lm71 > 0 and rb.design.M.dyn > 0, "design M (bridge-only)")
+C.eq(rb.design.V.dyn, rb.design.R.dyn, "V next to the support = R(0)")
+C.truthy(rb.design.R.dead > 0 and rb.design.R.dyn_min ~= nil, "dead-load reaction and least R(0)")
+C.near(rb.trains[1].phi_dyn_M, rb.trains[1].M_max / rb.trains[1].M_static - 1, 1e-12, "phi'dyn of M")
+C.truthy(rb.deformation.comfort_w_limit > 0 and rb.deformation.h_max > 0, "comfort limit and h_max")
 C.truthy(rb.design.w.lm71 > 0 and (rb.design.w.governing == "lm71" or rb.design.w.governing == "dyn"), "design w")
 local rr = ballast.check{model = m, line_speed = 160, trains = "hslm-a1", speeds_step = 5, refine = "off"}
 C.truthy(rb.trains[1].a_max >= rr.trains[1].a_max, "refined >= grid maximum")

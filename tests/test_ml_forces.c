@@ -7,6 +7,10 @@
  *  - at 60 m/s the mode-acceleration moment with 3 modes agrees with the
  *    plain modal sum of 100 modes (truncation ~0.4 %) within 1 %, and much
  *    closer to it than the plain sum of 3 modes (what the correction is for);
+ *  - the reaction converges more slowly (EI k^3 terms): at 60 m/s the
+ *    corrected R(0) with 3 modes is within 1.5 % (max; measured 0.94 %) and
+ *    4 % (min; measured 2.8 %) of 50 corrected modes, while the plain sum of
+ *    50 modes is still 8 % off (the correction is what makes 3 modes enough);
  *  - a train of 8 axles (two cars, bogies 3 m apart) at 0.5 m/s: the
  *    mode-acceleration forces (the static part from running sums over the
  *    half spans) agree with the direct static maxima within 0.5 %, and the
@@ -60,6 +64,18 @@ static void test_forces(void **state) {
   assert_true(fabs(a3.M_mid / m100.M_mid - 1) < 0.01);
   /* measured: corrected 3 modes 0.004 % from the 100-mode sum, the plain 3-mode sum 0.65 % */
   assert_true(fabs(m3.M_mid - m100.M_mid) > 10 * fabs(a3.M_mid - m100.M_mid));
+  bl_ml_plan *p50 = NULL;
+  assert_int_equal(bl_ml_plan_new(&m, &t, 2500 * 6.76, 0.0134, 11, &p50, &e), 0);
+  assert_int_equal(bl_ml_nmodes(p50), 50);
+  bl_ml_forces a50, m50;
+  assert_int_equal(bl_ml_run_forces(p50, 60.0, 0, 1, &pk, &a50, &e), 0);
+  assert_int_equal(bl_ml_run_forces(p50, 60.0, 0, 0, &pk, &m50, &e), 0);
+  printf("v = 60 m/s: R corrected (3) %.6g .. %.6g, corrected (50) %.6g .. %.6g, plain (50) max %.6g\n", a3.R_min,
+         a3.R_max, a50.R_min, a50.R_max, m50.R_max);
+  assert_true(fabs(a3.R_max / a50.R_max - 1) < 0.015);
+  assert_true(fabs(a3.R_min / a50.R_min - 1) < 0.04);
+  assert_true(fabs(m50.R_max - a50.R_max) > 5 * fabs(a3.R_max - a50.R_max));
+  bl_ml_plan_free(p50);
   bl_ml_plan_free(p3), bl_ml_plan_free(p100);
   bl_train_free(&t);
   bl_model_free(&m);

@@ -190,7 +190,7 @@ static int run(const bl_ml_plan *p, double v, double dt, bl_ml_peaks *out, bl_ml
   if (nsteps > 200000000L)
     return bl_error_set(err, BL_EINVAL, "time step dt = %g s gives %ld steps at v = %g m/s (too many)", dt, nsteps,
                         v);
-  double *buf = malloc(sizeof(double) * (size_t)nm * (fo ? 8 : 5));
+  double *buf = malloc(sizeof(double) * (size_t)nm * 8);
   nj_coef *cf = malloc(sizeof(nj_coef) * (size_t)nm);
   if (!buf || !cf) return free(buf), free(cf), bl_error_set(err, BL_ENOMEM, "out of memory (moving-load run)");
   double *q = buf, *qd = buf + nm, *qdd = buf + 2 * nm, *p0 = buf + 3 * nm, *p1 = buf + 4 * nm;

@@ -209,6 +209,7 @@ bad() { # expected-text... -- args
   for w in "${want[@]}"; do grep -qF -- "$w" bad.txt || fail "$*: message lacks '$w': $(cat bad.txt)"; done
 }
 bad "--delta-zeta" "'maybe'" "auto, on or off" -- --delta-zeta maybe
+bad "--comfort" "'great'" "very-good: b_v = 1.0 m/s^2" "acceptable: 2.0 m/s^2" "Table A2.9" -- --comfort great
 bad "--zeta" "25 %" "0 < zeta < 20 %" -- --zeta 25
 bad "--zeta" "%" -- --zeta abc
 bad "--limit-a" "-1 m/s^2" "0 < limit <= 100 m/s^2" -- --limit-a -1

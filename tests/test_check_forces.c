@@ -90,6 +90,22 @@ static void test_one_axle(void **state) {
   assert_rel(e->comfort_w_limit, L / 980, 1e-12);
   assert_rel(e->comfort_w, 14.0038e-3, 1e-5);
   assert_rel(e->def_h_max, 8e-3 / (Phi3 * e->theta_lm71), 1e-12);
+  /* good comfort (b_v = 1.3 m/s^2, Table A2.9): max(0.7 x 1400 / 1.3, 600) = 753.85; acceptable (2.0): the floor 600 */
+  bl_check_result rg;
+  bl_check_opts o = {.line_speed_kmh = 300, .v_step = 2, .solver = BL_APPROACH_BRIDGE, .material = -1};
+  o.en.refine = BL_CHECK_REFINE_OFF, o.en.comfort_bv = 1.3;
+  bl_error err;
+  if (bl_check_run(&m, &t, 1, &o, &rg, &err)) fail_msg("%s", err.msg);
+  assert_rel(rg.en.comfort_req, 980 / 1.3, 1e-12);
+  bl_check_free(&rg);
+  o.en.comfort_bv = 2.0;
+  if (bl_check_run(&m, &t, 1, &o, &rg, &err)) fail_msg("%s", err.msg);
+  assert_rel(rg.en.comfort_req, 600, 1e-12);
+  bl_check_free(&rg);
+  o.en.comfort_bv = 1.5; /* not a level of Table A2.9 */
+  assert_int_equal(bl_check_run(&m, &t, 1, &o, &rg, &err), BL_EINVAL);
+  assert_non_null(strstr(err.msg, "1.5 m/s^2"));
+  assert_non_null(strstr(err.msg, "Table A2.9"));
   bl_check_free(&r);
   bl_model_free(&m);
   bl_train_free(&t);

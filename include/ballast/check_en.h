@@ -21,6 +21,7 @@ typedef struct bl_check_en_opts {
   int mass_bounds_off;/* 1: no mass bounds (6.4.6.3.2), the model's bridge.rhoA only (noted) */
   int refine;         /* BL_CHECK_REFINE_MAIN (default), _ALL or _OFF */
   double alpha;       /* classification factor of LM71 and SW/0 (6.3.2(3)); 0: 1.0; 0.75 .. 1.46 */
+  double comfort_bv;  /* b_v of EN 1990 Table A2.9 [m/s^2]: 1.0 very good, 1.3 good, 2.0 acceptable; 0: 1.0 */
 } bl_check_en_opts;
 
 /* one effect of the design envelope of 6.4.6.5(3) (check_design.c) */

@@ -72,6 +72,8 @@ static const cli_opt check_opts[] = {
                    "(EN 1991-2 6.3.2(3), 0.75 .. 1.46; default 1)", 0},
     {"refine", "R", "main (default): refine the speed of the local maxima of max a and max w within 85 % of the "
                     "train's maximum to 0.05 m/s (golden section on the solver); all: every local maximum; off", 0},
+    {"comfort", "C", "passenger comfort level of the deflection limit (EN 1990 A2.4.4.3, Table A2.9): very-good "
+                     "(default, b_v = 1.0 m/s^2), good (1.3 m/s^2) or acceptable (2.0 m/s^2)", 0},
     {NULL, NULL, NULL, 0}};
 
 static const cli_cmd check_cmd = {

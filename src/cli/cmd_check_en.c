@@ -22,6 +22,14 @@ int cli_check_en_opts(const cli_args *a, bl_check_en_opts *o) {
   if (cli_str(a, "alpha") && !(o->alpha >= 0.75 && o->alpha <= 1.46))
     return cli_usage("--alpha: %g is not allowed (the classification factor of LM71 and SW/0, EN 1991-2 6.3.2(3): "
                      "0.75 .. 1.46)", o->alpha);
+  const char *cf = cli_str(a, "comfort");
+  if (cf) {
+    if (!strcmp(cf, "very-good")) o->comfort_bv = 1.0;
+    else if (!strcmp(cf, "good")) o->comfort_bv = 1.3;
+    else if (!strcmp(cf, "acceptable")) o->comfort_bv = 2.0;
+    else return cli_usage("--comfort: '%s' is not allowed (very-good: b_v = 1.0 m/s^2, good: 1.3 m/s^2 or "
+                          "acceptable: 2.0 m/s^2, EN 1990 Table A2.9)", cf);
+  }
   const char *rf = cli_str(a, "refine");
   if (rf) {
     if (!strcmp(rf, "main")) o->refine = BL_CHECK_REFINE_MAIN;

@@ -259,11 +259,12 @@ void bl_check_en_report(FILE *f, const bl_check_result *const *r, int n) {
                "km/h and 120 m): a special study is needed (A2.4.4.3.2(6)); not checked.\n",
             r[0]->line_speed_kmh, e->L_phi);
   else
-    fprintf(f, "Passenger comfort (EN 1990 A2.4.4.3.2, very good comfort b_v = %.1f m/s², Table A2.9): Figure A2.3 "
+    fprintf(f, "Passenger comfort (EN 1990 A2.4.4.3.2, %s comfort b_v = %.1f m/s², Table A2.9): Figure A2.3 "
                "gives L/δ = %.0f at V = %g km/h and L = %g m; one simply supported span: × %.1f, so L/δ ≥ %.0f "
                "(never below 600): δ ≤ %.4f mm. δ under Φ3 · LM71 (α = 1, one track) = %.4f mm: **%s**. Figure "
                "A2.3 is read from public digitisations (the stricter of two where both give it; share/doc/check.md).\n",
-            e->comfort_bv, e->comfort_fig, r[0]->line_speed_kmh, e->L_phi, e->comfort_k, e->comfort_req,
+            e->comfort_bv == 1.3 ? "good" : e->comfort_bv == 2.0 ? "acceptable" : "very good", e->comfort_bv,
+            e->comfort_fig, r[0]->line_speed_kmh, e->L_phi, e->comfort_k, e->comfort_req,
             1e3 * e->comfort_w_limit, 1e3 * e->comfort_w, e->comfort_w <= e->comfort_w_limit ? "met" : "exceeded");
   fprintf(f, "\n## Edition\n\nEN 1991-2:%d clause numbers.%s%s\n\n", e->edition == BL_EN_EDITION_2023 ? 2023 : 2003,
           e->note[0] ? " " : "", e->note);

@@ -202,7 +202,7 @@ static int api_check(lua_State *L) {
                                      "track",  "material",   "vehicle",  "seeds",  "fractile",
                                      "points", "threads",    "json",     "out",    "explain",
                                      "delta_zeta", "zeta",   "limit_a",  "kx_rule", "edition",
-                                     "mass_bounds", "refine", NULL};
+                                     "mass_bounds", "refine", "comfort", NULL};
   bl_api_opt_keys(L, 1, 1, keys);
   lua_settop(L, 1);
   /* the model: an object, or a preset/path loaded through ballast.load */

@@ -25,6 +25,13 @@ void bl_api_check_en_opts(lua_State *L, int idx, bl_check_en_opts *o) {
     else if (!strcmp(s, "off")) o->refine = BL_CHECK_REFINE_OFF;
     else luaL_argerror(L, idx, "field 'refine': \"main\", \"all\" or \"off\" expected");
   }
+  if (bl_api_opt_string(L, 1, idx, "comfort", &s)) {
+    if (!strcmp(s, "very-good")) o->comfort_bv = 1.0;
+    else if (!strcmp(s, "good")) o->comfort_bv = 1.3;
+    else if (!strcmp(s, "acceptable")) o->comfort_bv = 2.0;
+    else luaL_argerror(L, idx, "field 'comfort': \"very-good\", \"good\" or \"acceptable\" expected (b_v 1.0, "
+                       "1.3, 2.0 m/s^2, EN 1990 Table A2.9)");
+  }
 }
 
 static void num(lua_State *L, const char *k, double v) {

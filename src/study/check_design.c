@@ -67,8 +67,8 @@ void bl_check_design(const bl_model *m, const bl_check_en_opts *o, bl_check_resu
   e->def_theta = e->alpha * e->Phi3 * e->theta_lm71;
   e->def_h_max = e->def_theta > 0 ? BL_EN_DELTA_H_MAX / e->def_theta : NAN;
   /* EN 1990 A2.4.4.3.2: LM71 x Phi (Phi3, the larger) with alpha = 1, one track; one simply supported span:
-   * k = 0.7; very good comfort b_v = 1.0 m/s^2 (Table A2.9, the recommended level) */
-  e->comfort_k = 0.7, e->comfort_bv = 1.0;
+   * k = 0.7; b_v of Table A2.9 (default 1.0 m/s^2, very good comfort) */
+  e->comfort_k = 0.7, e->comfort_bv = o->comfort_bv > 0 ? o->comfort_bv : 1.0;
   e->comfort_fig = bl_en_comfort_fig(r->line_speed_kmh, L);
   e->comfort_req = bl_en_comfort_required(e->comfort_fig, e->comfort_k, e->comfort_bv);
   e->comfort_w = e->Phi3 * e->w_lm71;

@@ -14,6 +14,9 @@ int bl_check_en_validate(const bl_check_en_opts *o, bl_error *err) {
   if (o->alpha != 0 && !(o->alpha >= 0.75 && o->alpha <= 1.46))
     return bl_error_set(err, BL_EINVAL, "alpha = %g is not allowed (classification factor of EN 1991-2 6.3.2(3): "
                         "0.75 .. 1.46)", o->alpha);
+  if (o->comfort_bv != 0 && o->comfort_bv != 1.0 && o->comfort_bv != 1.3 && o->comfort_bv != 2.0)
+    return bl_error_set(err, BL_EINVAL, "comfort b_v = %g m/s^2 is not allowed (EN 1990 Table A2.9: 1.0 very good, "
+                        "1.3 good or 2.0 acceptable)", o->comfort_bv);
   return 0;
 }
 

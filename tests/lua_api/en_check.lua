@@ -82,5 +82,6 @@ C.truthy(rb.design.w.lm71 > 0 and (rb.design.w.governing == "lm71" or rb.design.
 local rr = ballast.check{model = m, line_speed = 160, trains = "hslm-a1", speeds_step = 5, refine = "off"}
 C.truthy(rb.trains[1].a_max >= rr.trains[1].a_max, "refined >= grid maximum")
 C.raises({"refine"}, ballast.check, {model = m, line_speed = 200, refine = "fine"})
+C.raises({"comfort", "very-good", "Table A2.9"}, ballast.check, {model = m, line_speed = 200, comfort = "great"})
 C.raises({"edition"}, ballast.check, {model = m, line_speed = 200, edition = 2010})
 C.raises({"mass_bounds"}, ballast.check, {model = m, line_speed = 200, mass_bounds = "maybe"})

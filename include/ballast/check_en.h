@@ -21,6 +21,7 @@ typedef struct bl_check_en_opts {
   int mass_bounds_off;/* 1: no mass bounds (6.4.6.3.2), the model's bridge.rhoA only (noted) */
   int refine;         /* BL_CHECK_REFINE_MAIN (default), _ALL or _OFF */
   double alpha;       /* classification factor of LM71 and SW/0 (6.3.2(3)); 0: 1.0; 0.75 .. 1.46 */
+  double comfort_bv;  /* b_v of EN 1990 Table A2.9 [m/s^2]: 1.0 very good, 1.3 good, 2.0 acceptable; 0: 1.0 */
 } bl_check_en_opts;
 
 /* one effect of the design envelope of 6.4.6.5(3) (check_design.c) */
@@ -28,6 +29,8 @@ typedef struct bl_check_design_effect {
   int computed;                 /* 0: not computed (null in the JSON) */
   double dyn;                   /* max over trains of (1 + phi'dyn + phi''/2) x static effect */
   char dyn_train[BL_NAME_MAX];
+  double dyn_min;               /* R only: least dynamic R(0, t) of the live load over trains and speeds [N]
+                                 * (NaN for w, M, V) */
   double lm71;                  /* Phi3 x alpha x max(LM71, SW/0) static effect */
   int governing;                /* 0: dyn, 1: lm71 */
 } bl_check_design_effect;
@@ -44,6 +47,7 @@ typedef struct bl_check_peak {
   int what;
   double v_grid, grid;          /* the local maximum on the speed grid [m/s], its value */
   double v, value;              /* refined speed [m/s] and value [m/s^2 or m] */
+  double M, v_M, R, v_R, R_min, v_R_min; /* bridge-only: force extremes over this peak's runs (NaN: none) */
 } bl_check_peak;
 
 /* per train (bl_check_train.ref): the refined peaks and the best of them */
@@ -51,6 +55,7 @@ typedef struct bl_check_refined {
   int done, npeaks, nskipped;   /* nskipped: local maxima beyond BL_CHECK_MAX_PEAKS (not refined) */
   bl_check_peak peak[BL_CHECK_MAX_PEAKS];
   double a, v_a, w, v_w;        /* the largest refined a and w with their speeds (NaN: none) */
+  double M, v_M, R, v_R, R_min, v_R_min; /* bridge-only: force extremes over the refinement runs (NaN: none) */
   int evals;                    /* solver runs spent */
 } bl_check_refined;
 
@@ -79,9 +84,21 @@ typedef struct bl_check_en {
   double alpha;                 /* classification factor used */
   double w_lm71, w_sw0;         /* static max deflection of LM71, SW/0 with alpha = 1 [m] */
   double theta_lm71, theta_sw0; /* static end rotation [rad] */
-  bl_check_design_effect design[4]; /* w, M, V, R (only w is computed, see check.md) */
+  double M_lm71, M_sw0;         /* static max M(L/2) of LM71, SW/0 with alpha = 1 [N m] */
+  double R_lm71, R_sw0;         /* static max R(0) [N] (= the shear next to the support) */
+  double R_dead;                /* support reaction of the bridge's own mass, rhoA g L / 2 [N] (g = 9.81 m/s^2;
+                                 * the lower-bound rhoA when the mass bounds run: the least hold-down) */
+  bl_check_design_effect design[4]; /* w, M(L/2), V (next to the support), R(0); M, V, R bridge-only */
   double def_w, def_w_limit;    /* deformation: alpha Phi3 LM71 deflection [m], L/600 [m] */
   double def_theta;             /* alpha Phi3 LM71 end rotation [rad] (limit: not confirmed, NaN) */
+  double def_h_max;             /* largest depth from the bearing's axis to the deck top [m] for which
+                                 * delta_H = def_theta h <= BL_EN_DELTA_H_MAX (EN 1991-2 6.5.4.5.2(2)) */
+  /* passenger comfort, EN 1990 A2.4.4.3.2 (en1990_deform.h) at the line speed */
+  double comfort_fig;           /* (L/delta) of Figure A2.3 (NaN: outside the figure) */
+  double comfort_k, comfort_bv; /* span factor (0.7: one span), b_v [m/s^2] (1.0: very good, Table A2.9) */
+  double comfort_req;           /* max(k fig / b_v, 600) */
+  double comfort_w;             /* Phi3 x LM71 deflection with alpha = 1 [m] */
+  double comfort_w_limit;       /* L / comfort_req [m] */
   char note[640];               /* edition and rules that are not applied, "" if none */
 } bl_check_en;
 

@@ -25,6 +25,13 @@ void bl_api_check_en_opts(lua_State *L, int idx, bl_check_en_opts *o) {
     else if (!strcmp(s, "off")) o->refine = BL_CHECK_REFINE_OFF;
     else luaL_argerror(L, idx, "field 'refine': \"main\", \"all\" or \"off\" expected");
   }
+  if (bl_api_opt_string(L, 1, idx, "comfort", &s)) {
+    if (!strcmp(s, "very-good")) o->comfort_bv = 1.0;
+    else if (!strcmp(s, "good")) o->comfort_bv = 1.3;
+    else if (!strcmp(s, "acceptable")) o->comfort_bv = 2.0;
+    else luaL_argerror(L, idx, "field 'comfort': \"very-good\", \"good\" or \"acceptable\" expected (b_v 1.0, "
+                       "1.3, 2.0 m/s^2, EN 1990 Table A2.9)");
+  }
 }
 
 static void num(lua_State *L, const char *k, double v) {
@@ -75,6 +82,7 @@ void bl_api_check_en_push(lua_State *L, const bl_check_result *r) {
     } else {
       lua_createtable(L, 0, 3);
       num(L, "dyn", d->dyn), num(L, "lm71", d->lm71);
+      if (k == 3) num(L, "dyn_min", d->dyn_min), num(L, "dead", e->R_dead);
       lua_pushstring(L, d->governing ? "lm71" : "dyn");
       lua_setfield(L, -2, "governing");
     }
@@ -84,5 +92,6 @@ void bl_api_check_en_push(lua_State *L, const bl_check_result *r) {
   lua_createtable(L, 0, 4);
   num(L, "w_lm71", e->def_w), num(L, "w_limit", e->def_w_limit), num(L, "end_rotation", e->def_theta);
   num(L, "end_rotation_limit", NAN);
+  num(L, "h_max", e->def_h_max), num(L, "comfort_w", e->comfort_w), num(L, "comfort_w_limit", e->comfort_w_limit);
   lua_setfield(L, -2, "deformation");
 }

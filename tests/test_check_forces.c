@@ -36,7 +36,7 @@ static void one_axle(bl_train *t, double P) {
 }
 
 static void run(const bl_model *m, const bl_train *t, int refine, double alpha, bl_check_result *r) {
-  bl_check_opts o = {.line_speed_kmh = 300, .v_step = 2, .solver = BL_APPROACH_BRIDGE, .material = -1};
+  bl_check_opts o = {.line_speed_kmh = 300, .v_step = 2, .solver = BL_CHECK_EN_BEAM, .material = -1};
   o.en.refine = refine, o.en.alpha = alpha;
   bl_error e;
   if (bl_check_run(m, t, 1, &o, r, &e)) fail_msg("%s", e.msg);
@@ -92,7 +92,7 @@ static void test_one_axle(void **state) {
   assert_rel(e->def_h_max, 8e-3 / (Phi3 * e->theta_lm71), 1e-12);
   /* good comfort (b_v = 1.3 m/s^2, Table A2.9): max(0.7 x 1400 / 1.3, 600) = 753.85; acceptable (2.0): the floor 600 */
   bl_check_result rg;
-  bl_check_opts o = {.line_speed_kmh = 300, .v_step = 2, .solver = BL_APPROACH_BRIDGE, .material = -1};
+  bl_check_opts o = {.line_speed_kmh = 300, .v_step = 2, .solver = BL_CHECK_EN_BEAM, .material = -1};
   o.en.refine = BL_CHECK_REFINE_OFF, o.en.comfort_bv = 1.3;
   bl_error err;
   if (bl_check_run(&m, &t, 1, &o, &rg, &err)) fail_msg("%s", err.msg);

@@ -651,7 +651,7 @@ static void fe_warn(const bl_model *m, char *warn, size_t len) {
                    m->irregularity.lambda_min, m->solver.fe_h);
   if (m->solver.integrator == BL_INTEG_RK4)
     bl_warn_append(warn, len, "solver.integrator = rk4 is ignored by the FE reference: it always steps with Newmark "
-                              "(average acceleration); rk4 applies to the modal solvers (1, 2, bridge)");
+                              "(average acceleration); rk4 applies to the modal solvers");
 }
 
 const bl_solver_ops bl_fe_ops = {BL_APPROACH_FE, fe_prepare, fe_run,   fe_destroy,

@@ -6,8 +6,9 @@
 #include "ballast_lua.h"
 #include "cli_args.h"
 
-/* Model: preset or path, then every --set, then plugins, then validation
- * (warnings to stderr as "warning: ..."). */
+/* Model: preset or path (bl_model_load), then every --set and a single
+ * --approach, then plugins and validation once (bl_model_ready; warnings to
+ * stderr as "warning: ..."). */
 typedef struct cli_model {
   bl_model m;
   bl_plugins *plugins;

@@ -86,12 +86,11 @@ const bl_model *bl_api_ready_model(lua_State *L, int arg) {
   bl_api_model *um = bl_api_check_model(L, arg);
   bl_error err;
   bl_error_clear(&err);
-  if (!um->resolved) {
-    const bl_plugins *p = bl_api_plugins(L);
-    if (p && bl_plugins_resolve(p, &um->m, &err)) return bl_api_raise(L, &err), NULL;
-    um->resolved = 1;
-  }
-  if (bl_model_validate(&um->m, &err, NULL, 0)) return bl_api_raise(L, &err), NULL;
+  /* the ready of the one load path (ballast_lua.h) after m:set: resolve
+   * again only when a set() may have changed a name */
+  const bl_plugins *p = um->resolved ? NULL : bl_api_plugins(L);
+  if (bl_model_ready(p, &um->m, NULL, 0, &err)) return bl_api_raise(L, &err), NULL;
+  um->resolved = 1;
   return &um->m;
 }
 

@@ -30,8 +30,8 @@ static int record(eng_ws *w, const bl_recorder *rec, double t, const double *q, 
   return rec->push(rec->ctx, t, w->wpt, w->apt, w->P);
 }
 
-/* all entries finite: a NaN or infinity makes the sum of the magnitudes
- * non-finite (so does an overflow of that sum, above 1e308: diverged too) */
+/* 1 when every entry is finite (no NaN, no infinity); large finite values
+ * pass (the deflection growth guard of the run loop catches those) */
 static int finite_vec(const double *x, int n) {
   /* x * 0 is 0 for finite x and NaN for an infinity or a NaN: the sum is
    * NaN exactly when an entry is not finite (and cannot overflow) */
@@ -48,6 +48,8 @@ int bl_engine_run(const bl_solver *s, const bl_structure *st, double v, const bl
   return bl_engine_run_x(s, st, v, opt, rec, info, NULL, err);
 }
 
+/* The structure's discrete energy (v^T M v + d^T K d) / 2, recorded per
+ * step when bl_engine_extra asks for it (engine.h; tmp: nq entries). */
 static double energy(const bl_structure *st, const double *d, const double *v, double *tmp) {
   double e = 0;
   bl_arrow_matvec(&st->M, v, tmp);

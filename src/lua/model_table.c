@@ -1,7 +1,9 @@
 /* model_table.c - models as Lua tables and back (lua_util.h): the one path
  * from a Lua value to a parameter, shared by model files and the Lua API.
- * Every value goes through bl_param_set_*, so validation lives in one table
- * (params.c); this file adds types, locations and the order of errors. */
+ * Every value goes through bl_param_set_*, so the check of each value (type,
+ * range, allowed names) lives in one table (params.c); this file adds types,
+ * locations and the order of errors.  The checks across parameters come
+ * later, in bl_model_ready. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

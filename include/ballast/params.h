@@ -1,8 +1,8 @@
 /* params.h - parameter paths: descriptors with unit, default, range, meaning.
  * One table drives the check of each value, --set, model files, the Lua
  * API's set/get, the workbench's fields and the paths of `ballast info
- * --json`; the checks across
- * parameters are bl_model_check (model.h) and bl_model_validate. */
+ * --json`; the checks across parameters are bl_model_check (model.h) and
+ * bl_model_validate. */
 #ifndef BALLAST_PARAMS_H
 #define BALLAST_PARAMS_H
 

@@ -130,5 +130,20 @@ if [ "$rc" -eq 0 ] || [ "$rc" -gt 2 ] || ! grep -q "bad.lua" "$tmp/stderr"; then
   echo "FAIL: malformed model file: exit $rc"; cat "$tmp/stderr"; fails=$((fails + 1))
 fi
 
+# the one load path (load, --set and --approach, then resolve and validate
+# once): an error of the file is reported at its line, with or without an
+# unrelated --set; an override's own cross-check error names no file line;
+# a --set may repair the file
+printf 'return {\n  study = {\n    v_max = 20,\n    v_min = 30,\n  },\n}\n' >"$tmp/rev.lua"
+expect 2 "rev.lua, line 4: study.v_min = 30 m/s is above study.v_max = 20 m/s" -- info "$tmp/rev.lua"
+expect 2 "rev.lua, line 4: study.v_min = 30 m/s is above study.v_max = 20 m/s" -- info "$tmp/rev.lua" --set ballast.kx=2e7
+expect 2 "ballast: study.v_min = 95 m/s is above study.v_max = 90 m/s" -- info paper-application --set study.v_min=95
+rc=0
+"$ballast" info "$tmp/rev.lua" --set study.v_max=40 >"$tmp/stdout" 2>"$tmp/stderr" || rc=$?
+n=$((n + 1))
+if [ "$rc" -ne 0 ] || ! grep -q "rev.lua" "$tmp/stdout"; then
+  echo "FAIL: a --set that repairs the file: exit $rc"; cat "$tmp/stderr"; fails=$((fails + 1))
+fi
+
 echo "cli_errors: $((n - fails))/$n cases passed"
 [ "$fails" -eq 0 ]

@@ -82,6 +82,28 @@ fi
   fail "ESC/CR of an argument echoed raw: $(cat -v esc.err)"
 "$B" spectrum paper-application --speeds $'1\e]0;x\a' >/dev/null 2>esc2.err
 ! grep -q $'\e' esc2.err && ok || fail "ESC in --speeds echoed raw"
+# every message quoting an argument escapes its newline, ESC and CR, also the
+# ones the core or Lua builds (cli_fail keeps only a traceback's newlines)
+esc_case() { # name, then the arguments
+  local name=$1; shift
+  "$B" "$@" >/dev/null 2>escn.err; local rc=$?
+  [ $rc -eq 2 ] && [ "$(wc -l <escn.err)" -eq 1 ] && ! grep -q $'\e\|\r' escn.err &&
+    grep -q '\\x0a\|\\x1b' escn.err && ok || fail "$name: exit $rc, $(cat -v escn.err)"
+}
+esc_case "preset name" info $'a\nb'
+esc_case "preset name ESC" info $'\e[31m\nx'
+esc_case "model file" info $'./a\nb.lua'
+esc_case "--kx-rule" spectrum paper-application --kx-rule $'a\nb'
+esc_case "--trains item" check paper-application --line-speed 300 --trains $'hslm-a1,HSLM\nA1'
+esc_case "--trains ESC" check paper-application --line-speed 300 --trains $'\e[31m\r'
+esc_case "--set key" info paper-application --set $'bridge.L\n=3'
+esc_case "--set value" info paper-application --set $'bridge.L=1\n2'
+esc_case "--fe-set" verify --fe-set $'a\nb=1'
+esc_case "run script" run $'x\ny.lua'
+esc_case "--approach" spectrum paper-application --approach $'x\ny'
+printf 'local function f() error("boom") end\nf()\n' >boom.lua
+"$B" info ./boom.lua >/dev/null 2>tb.err
+grep -q '^stack traceback:' tb.err && grep -q $'^\t' tb.err && ok || fail "a Lua traceback lost its lines: $(cat -v tb.err)"
 
 # --- Ctrl-C while gnuplot renders: gnuplot is killed at once ---------------------
 mkdir fakebin

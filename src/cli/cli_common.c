@@ -25,11 +25,85 @@
 
 /* ---- messages ------------------------------------------------------------ */
 
+/* The program's arguments, for cli_escape; set once by main. */
+static int cli_argc;
+static char *const *cli_argv;
+
+void cli_args_note(int argc, char *const *argv) {
+  cli_argc = argc;
+  cli_argv = argv;
+}
+
+static int has_control(const char *s, size_t n) {
+  for (size_t i = 0; i < n; i++)
+    if ((unsigned char)s[i] < 0x20 || s[i] == 0x7f) return 1;
+  return 0;
+}
+
+/* The longest piece of an argument holding a control character that starts
+ * at p: the whole argument, or a part of it between '=', ',' and ':' (a
+ * --set value, a list item, a range bound), as a message quotes it. */
+static size_t arg_piece_at(const char *p) {
+  size_t best = 0;
+  for (int i = 0; i < cli_argc && cli_argv; i++) {
+    const char *a = cli_argv[i];
+    if (!a || !has_control(a, strlen(a))) continue;
+    for (const char *q = a; *q;) {
+      size_t whole = strlen(q), part = strcspn(q, "=,:");
+      size_t lens[2] = {q == a ? whole : 0, part};
+      for (int k = 0; k < 2; k++)
+        if (lens[k] > best && has_control(q, lens[k]) && strncmp(p, q, lens[k]) == 0) best = lens[k];
+      q += part;
+      if (*q) q++;
+    }
+  }
+  return best;
+}
+
 /* Messages quote command-line arguments, which may hold ESC, CR or a
- * newline: control characters go out as \xNN, never raw (issue 25 item 15). */
+ * newline: every control character of an echoed argument goes out as \xNN,
+ * never raw, wherever the message was built (the core, Lua or the CLI:
+ * issue 25 item 15).  keep_newlines keeps the newlines and tabs of the rest
+ * (a Lua traceback); ESC, CR and invalid bytes are escaped everywhere. */
+void cli_escape(const char *msg, char *out, size_t len, int keep_newlines) {
+  size_t u = 0;
+  if (!len) return;
+  out[0] = '\0';
+  const char *p = msg ? msg : "", *seg = p;
+  int any = 0;
+  for (int i = 0; i < cli_argc && cli_argv && !any; i++) any = cli_argv[i] && has_control(cli_argv[i], strlen(cli_argv[i]));
+  if (!any) p += strlen(p); /* nothing to look for */
+  while (u + 1 < len) {
+    size_t n = *p ? arg_piece_at(p) : 0;
+    if (n == 0 && *p) {
+      p++;
+      continue;
+    }
+    /* the text before the argument, then the argument with every control
+     * character escaped */
+    char tmp[4096];
+    for (int pass = 0; pass < 2 && u + 1 < len; pass++) {
+      const char *s = pass == 0 ? seg : p;
+      size_t sl = pass == 0 ? (size_t)(p - seg) : n;
+      while (sl > 0 && u + 1 < len) {
+        size_t c = sl < sizeof tmp - 1 ? sl : sizeof tmp - 1;
+        memcpy(tmp, s, c);
+        tmp[c] = '\0';
+        bl_text_escape(tmp, out + u, len - u, pass == 0 && keep_newlines);
+        u += strlen(out + u);
+        s += c;
+        sl -= c;
+      }
+    }
+    if (!*p) break;
+    p += n;
+    seg = p;
+  }
+}
+
 static void message(const char *prefix, const char *msg, int keep_newlines) {
   char shown[16384];
-  bl_text_escape(msg, shown, sizeof shown, keep_newlines);
+  cli_escape(msg, shown, sizeof shown, keep_newlines);
   fprintf(stderr, "%s%s\n", prefix, shown);
 }
 

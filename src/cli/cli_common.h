@@ -62,6 +62,11 @@ void cli_message(const char *prefix, const char *msg);
 int cli_usage(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* Print the message of err and return the exit status for its code. */
 int cli_fail(const bl_error *err);
+/* The program's arguments (main), so that every message escapes the control
+ * characters of an argument it quotes: cli_escape, used by cli_message,
+ * cli_usage and cli_fail. */
+void cli_args_note(int argc, char *const *argv);
+void cli_escape(const char *msg, char *out, size_t len, int keep_newlines);
 int cli_status_of(int code);
 
 /* Numbers: the option name and the unit appear in every message.

@@ -207,7 +207,9 @@ int bl_cmd_verify(int argc, char **argv) {
     for (int k = 0; k < nfes && !rc; k++) {
       const char *set = a.val[ifes][k];
       if (!strchr(set, '=') || bl_model_apply_set(&femodels[i], set, &err) != 0) {
-        fprintf(stderr, "ballast: --fe-set %s: %s\n", set, strchr(set, '=') ? err.msg : "not PATH=VALUE");
+        char msg[sizeof err.msg + 512];
+        snprintf(msg, sizeof msg, "--fe-set %s: %s", set, strchr(set, '=') ? err.msg : "not PATH=VALUE");
+        cli_message("ballast: ", msg);
         rc = CLI_USAGE;
       }
     }

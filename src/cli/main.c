@@ -101,6 +101,7 @@ int main(int argc, char **argv) {
 #ifdef BALLAST_MPI
   bl_mpi_init(&argc, &argv);
 #endif
+  cli_args_note(argc, argv);
   int status = dispatch(argc, argv);
   fflush(stdout);
 #ifdef BALLAST_MPI

@@ -235,7 +235,8 @@ ok
 grep -qi 'nan' srep/check-a2-ice3.csv && fail "nan in the per-seed CSV"
 sed -n 2p srep/check-a2-ice3.csv | grep -Eq '^[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,,[0-9.e+-]+,$' ||
   fail "seeds CSV: x fields not empty: $(sed -n 2p srep/check-a2-ice3.csv)"
-grep -q 'needs at least 21 seeds' out8.txt || fail "no too-few-seeds note"
+[ "$(cat out8.txt err8.txt | grep -c 'needs at least 21 seeds')" -eq 1 ] && grep -q '^# note: .*needs at least 21 seeds' out8.txt ||
+  fail "the too-few-seeds note is not there exactly once"
 
 # 9. per-speed kx in the check (issue 20 section 2)
 rc=0

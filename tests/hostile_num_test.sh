@@ -84,14 +84,17 @@ for f in hex inf nan hexr; do
   case_ "csv-$f" 2 "irregularity" 30 -- info $V $F=$tmp/$f.csv
 done
 
-# 21. check --seeds warns of too few seeds for the fractile, as spectrum --fractiles
-rc=0; timeout 30 "$ballast" check $A --line-speed 250 --solver 2 --seeds 1:3 --trains hslm-a1 --speeds-step 10 \
-  --json "$tmp/nosuchdir/x.json" >"$tmp/out" 2>"$tmp/err" || rc=$?
-grep -q "^warning: --fractile 95 with 3 seeds: the 95 % fractile needs at least 21 seeds" "$tmp/err" ||
-  { echo "FAIL [check-seeds-warning] no warning: $(head -c 300 "$tmp/err")"; fails=$((fails + 1)); }
-rc=0; timeout 30 "$ballast" check $A --line-speed 250 --solver 2 --seeds 1:3 --fractile 50 --trains hslm-a1 \
-  --speeds-step 10 --json "$tmp/nosuchdir/x.json" >"$tmp/out" 2>"$tmp/err" || rc=$?
-grep -q "^warning: --fractile" "$tmp/err" && { echo "FAIL [check-seeds-median] a warning for the median"; fails=$((fails + 1)); }
+# 21. check --seeds notes too few seeds for the fractile, once (the core's
+# note, in the report; no second warning of the CLI)
+rc=0; timeout 60 "$ballast" check $A --line-speed 250 --solver 2 --vehicle dynamic --seeds 1:3 --trains ice3 \
+  --speeds-step 10 >"$tmp/out" 2>"$tmp/err" || rc=$?
+n=$(cat "$tmp/out" "$tmp/err" | grep -c "the 95 % fractile needs at least 21 seeds")
+[ "$rc" -eq 0 ] && [ "$n" -eq 1 ] && grep -q "^# note: the 95 % fractile needs at least 21 seeds" "$tmp/out" ||
+  { echo "FAIL [check-seeds-warning] exit $rc, $n notes: $(head -c 300 "$tmp/err")"; fails=$((fails + 1)); }
+rc=0; timeout 60 "$ballast" check $A --line-speed 250 --solver 2 --vehicle dynamic --seeds 1:3 --fractile 50 \
+  --trains ice3 --speeds-step 10 >"$tmp/out" 2>"$tmp/err" || rc=$?
+[ "$rc" -eq 0 ] && ! cat "$tmp/out" "$tmp/err" | grep -q "fractile needs at least" ||
+  { echo "FAIL [check-seeds-median] exit $rc or a note for the median"; fails=$((fails + 1)); }
 
 # 23. --vary labels stay unique after rounding; equal values are refused
 rc=0; timeout 60 "$ballast" spectrum $V --approach 2 --speeds 60 --points 11 \

@@ -221,11 +221,8 @@ int bl_cmd_check(int argc, char **argv) {
   if ((rc = cli_double(&a, "fractile", "%", &o.fractile_pct))) return rc;
   if (!(o.fractile_pct > 0 && o.fractile_pct <= 100))
     return cli_usage("--fractile: %s %% is not allowed (0 < P <= 100)", bl_fmt_num(o.fractile_pct, (char[BL_NUM_BUF]){0}));
-  if (o.nseeds && o.nseeds < bl_mc_fractile_seeds_needed(o.fractile_pct))
-    /* as spectrum --fractiles (issue 25 item 21) */
-    fprintf(stderr, "warning: --fractile %g with %d seeds: the %g %% fractile needs at least %d seeds to mean more "
-                    "than the largest values (it interpolates between the two largest here)\n",
-            o.fractile_pct, o.nseeds, o.fractile_pct, bl_mc_fractile_seeds_needed(o.fractile_pct));
+  /* too few seeds for the fractile: one note, the core's (bl_check_run), in
+   * the report, the JSON and Lua's result alike (issue 25 item 21) */
   if ((rc = cli_int(&a, "points", BL_POINTS_MIN, BL_POINTS_MAX, &o.npoints))) return rc;
   if ((rc = cli_int(&a, "threads", 1, 1024, &o.threads))) return rc;
   if ((rc = cli_check_en_opts(&a, &o.en))) return rc; /* issue 21 options (cmd_check_en.c) */

@@ -128,6 +128,27 @@ done
 grep -q "psd/nul.lua.*family contains a NUL byte" "$tmp/out.txt" || { fail plugin-nul "not reported (exit $rc)"; grep -A2 "nul.lua" "$tmp/out.txt" | head -3; }
 rc=0; BALLAST_PLUGIN_PATH=$tmp/pp timeout 60 "$ballast" info $M >/dev/null 2>"$tmp/stderr" || rc=$?
 [ $rc -eq 0 ] || { fail plugin-metatables-info "info exit $rc"; head -3 "$tmp/stderr"; }
+# a train whose plugin failed to load is named as such, with the reason, not
+# as "no train plugin of that name" (review of issue 25): refused as a whole
+# (a metatable, over 100000 tables) or failed before it returned (a file
+# named for the train)
+BALLAST_PLUGIN_PATH=$tmp/pp case_ plugin-failed-mt 2 'train.name = "mtl": its plugin failed to load: ' 60 -- \
+  info $M --set train.name=mtl
+python3 - <<'PY'
+car = '{ kind = "loads", length = 20, axles = { {offset = 0, load = 1e5}, {offset = 3, load = 1e5} } }'
+open("pp/trains/huge.lua", "w").write('return { kind = "train", name = "huge", cars = { %s } }\n' % ", ".join([car] * 40000))
+PY
+printf 'return { kind = "train", name = "oops" no train here\n' >pp/trains/oops.lua
+BALLAST_PLUGIN_PATH=$tmp/pp case_ plugin-failed-huge 2 'train.name = "huge": its plugin failed to load: ' 60 -- \
+  info $M --set train.name=huge
+grep -q "more than 100000 tables (it defines train 'huge')" "$tmp/stderr" || fail plugin-failed-huge "no reason: $(head -c 300 "$tmp/stderr")"
+BALLAST_PLUGIN_PATH=$tmp/pp case_ plugin-failed-check 2 'train "huge": its plugin failed to load: ' 60 -- \
+  check $M --line-speed 200 --trains hslm-a1,huge
+BALLAST_PLUGIN_PATH=$tmp/pp case_ plugin-failed-file 2 "trains/oops.lua failed to load: " 60 -- \
+  info $M --set train.name=oops
+grep -q "oops.lua:1:" "$tmp/stderr" || fail plugin-failed-file "no reason: $(head -c 300 "$tmp/stderr")"
+BALLAST_PLUGIN_PATH=$tmp/pp case_ plugin-none 2 "no train plugin of that name; available: " 60 -- \
+  info $M --set train.name=nosuch
 rm -rf pp/trains/* pp/psd/*
 
 # Ctrl-C, SIGTERM and SIGHUP end a slow start at once: 20 plugin files that

@@ -293,6 +293,39 @@ static int has_metatable(lua_State *L, int idx, int depth, long *left) {
   return 0;
 }
 
+/* " (it defines train 'big', ...)" for the entries of the returned value (a table or a list
+ * of them) whose kind and name are plain strings, read raw: a file refused
+ * as a whole still names the plugins it meant to define, so that looking
+ * one up says it failed to load and why, not that there is none. */
+static void entry_names(lua_State *L, int idx, char *out, size_t len) {
+  size_t u = 0;
+  out[0] = '\0';
+  idx = lua_absindex(L, idx);
+  lua_Integer n = (lua_Integer)lua_rawlen(L, idx);
+  lua_pushstring(L, "kind");
+  int single = lua_rawget(L, idx) != LUA_TNIL;
+  lua_pop(L, 1);
+  if (single) n = 1;
+  for (lua_Integer i = 1; i <= n && i <= 16; i++) {
+    if (single) lua_pushvalue(L, idx);
+    else lua_rawgeti(L, idx, i);
+    if (lua_type(L, -1) == LUA_TTABLE) {
+      lua_pushstring(L, "kind");
+      lua_rawget(L, -2);
+      lua_pushstring(L, "name");
+      lua_rawget(L, -3);
+      int k = lua_type(L, -2) == LUA_TSTRING ? bl_plugin_kind_parse(lua_tostring(L, -2)) : -1;
+      size_t nl = 0;
+      const char *name = lua_type(L, -1) == LUA_TSTRING ? lua_tolstring(L, -1, &nl) : NULL;
+      if (k >= 0 && name && nl > 0 && nl < BL_NAME_MAX && strlen(name) == nl && u < len)
+        u += (size_t)snprintf(out + u, len - u, "%s%s '%s'", u ? ", " : " (it defines ", KIND_NAMES[k], name);
+      lua_pop(L, 2);
+    }
+    lua_pop(L, 1);
+  }
+  if (u > 0 && u + 2 < len) snprintf(out + u, len - u, ")");
+}
+
 static void load_file(bl_plugins *reg, const char *file) {
   char *src = NULL;
   size_t len = 0;
@@ -315,11 +348,13 @@ static void load_file(bl_plugins *reg, const char *file) {
                 "... } or a list of them, got %s",
                 file, line, lua_isnil(L, -1) ? "nothing (nil)" : luaL_typename(L, -1));
   } else if ((mt = has_metatable(L, -1, 0, &left)) != 0) {
+    char names[1200];
+    entry_names(L, -1, names, sizeof names);
     add_failure(reg, file,
                 mt == 1 ? "%s, line %d: wrong shape: the returned tables must be plain tables (one has a metatable, "
-                          "whose metamethods would run while the plugin is read)"
-                        : "%s, line %d: wrong shape: the returned value holds more than 100000 tables",
-                file, bl_srcmap_return_line(map));
+                          "whose metamethods would run while the plugin is read)%s"
+                        : "%s, line %d: wrong shape: the returned value holds more than 100000 tables%s",
+                file, bl_srcmap_return_line(map), names);
   } else {
     lua_getfield(L, -1, "kind");
     int single = !lua_isnil(L, -1);

@@ -263,6 +263,18 @@ static int train_lookup(const bl_plugins *reg, const char *what, const char *nam
                           bl_plugins_failure_msg(reg, i));
   char names[800];
   list_names(reg, BL_PLUGIN_TRAIN, names, sizeof names);
+  /* a file named for the train that failed before it returned a name (an
+   * error, the instruction budget) */
+  for (int i = 0; i < bl_plugins_failure_count(reg); i++) {
+    const char *f = bl_plugins_failure_file(reg, i), *base = strrchr(f, '/');
+    base = base ? base + 1 : f;
+    size_t nl = strlen(name);
+    if (strncmp(base, name, nl) == 0 && strcmp(base + nl, ".lua") == 0)
+      return bl_error_set(err, BL_EINVAL,
+                          "%s\"%s\": no train plugin of that name (available: %s); the plugin file %s "
+                          "failed to load: %s",
+                          what, name, names, f, bl_plugins_failure_msg(reg, i));
+  }
   return bl_error_set(err, BL_EINVAL,
                       "%s\"%s\": no train plugin of that name; available: %s (see `ballast plugins`)",
                       what, name, names);

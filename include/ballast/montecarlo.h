@@ -111,7 +111,7 @@ typedef struct bl_mc_setinfo {
   int known;            /* 1 once an item of the set finished */
   int npoints;
   double cutoff_Hz;
-  char filtered[48];    /* the filtered column's name (bl_response_filter_name) */
+  char filtered[48];    /* the filtered column's name (bl_response_cutoff_rule_find) */
   char solver[32];
 } bl_mc_setinfo;
 

@@ -49,19 +49,16 @@ int bl_cutoff_rule_parse(const char *s, bl_cutoff_rule *rule);
 #define BL_CUTOFF_RULE_NAMES "en, paper"
 /* The cutoff of a run: requested_Hz when > 0 (a front end's option), else
  * solver.accel_cutoff when > 0, else the rule's cutoff for f_lim at the
- * model's solver.dt, and (name not NULL) the filtered column's name as
- * bl_response_filter_name gives it.  The error of the bridge modes as
+ * model's solver.dt, and (name not NULL) the filtered column's name:
+ * "filtered EN f_lim=60.7Hz" (the EN rule's low-pass for the limit 60.7 Hz),
+ * else "filtered@60.7Hz" (the cutoff itself: the paper's rule or an explicit
+ * cutoff).  The error of the bridge modes as
  * bl_response_cutoff_find. */
 int bl_response_cutoff_rule_find(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, double *cutoff_Hz,
                                  char *name, size_t name_len, bl_error *err);
 /* The same without the error (0 when the bridge modes fail).  bl_response_cutoff is the EN rule. */
 double bl_response_cutoff_rule(const bl_model *m, double requested_Hz, bl_cutoff_rule rule);
 double bl_response_cutoff(const bl_model *m, double requested_Hz);
-/* The name of the filtered column for that run: "filtered EN f_lim=60.7Hz"
- * (the EN rule's low-pass for the limit 60.7 Hz), else "filtered@60.7Hz"
- * (the cutoff itself: the paper's rule or an explicit cutoff). */
-void bl_response_filter_name(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, char *buf,
-                             size_t len);
 /* name when set (a run's), else "filtered@<cutoff>Hz" (results built by hand); returns buf. */
 const char *bl_filter_name_or(const char *name, double cutoff_Hz, char *buf, size_t len);
 /* 0 when a low-pass at cutoff_Hz can be applied to samples dt_s apart

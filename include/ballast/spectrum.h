@@ -24,7 +24,7 @@ typedef struct bl_spectrum {
   bl_spectrum_row *rows;
   int npoints;
   double cutoff_Hz;     /* filter cutoff used (the low-pass design cutoff) */
-  char filtered[48];    /* the filtered column's name (bl_response_filter_name): which rule */
+  char filtered[48];    /* the filtered column's name (bl_response_cutoff_rule_find): which rule */
   char solver[32];
   int ndone;
 } bl_spectrum;

@@ -302,9 +302,16 @@ int cli_cutoff_rule(const cli_args *a, bl_cutoff_rule *rule) {
 }
 
 int cli_cutoff(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, double *cutoff) {
+  return cli_cutoff_named(m, requested_Hz, rule, cutoff, NULL, 0);
+}
+
+int cli_cutoff_named(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, double *cutoff, char *name,
+                     size_t name_len) {
   bl_error err;
   bl_error_clear(&err);
-  *cutoff = bl_response_cutoff_rule(m, requested_Hz, rule);
+  /* the cutoff and the filtered column's name from the one search the core
+   * makes too (bl_response_cutoff_rule_find), so they cannot disagree */
+  if (bl_response_cutoff_rule_find(m, requested_Hz, rule, cutoff, name, name_len, &err)) return cli_fail(&err);
   if (bl_response_cutoff_check(*cutoff, m->solver.dt, &err)) {
     if (rule == BL_CUTOFF_EN && !(requested_Hz > 0) && !(m->solver.accel_cutoff > 0))
       return cli_usage("%s (the EN low-pass with gain 0.995 at the frequency limit %.1f Hz; --cutoff paper "

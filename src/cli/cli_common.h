@@ -77,6 +77,9 @@ int cli_positive(const cli_args *a, const char *opt, const char *unit, double *o
  * else the model's solver.accel_cutoff, else the rule's) into *cutoff; a
  * usage error when the low-pass cannot be applied at the model's solver.dt. */
 int cli_cutoff(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, double *cutoff);
+/* The same and the filtered column's name (bl_response_cutoff_rule_find). */
+int cli_cutoff_named(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, double *cutoff, char *name,
+                     size_t name_len);
 /* --cutoff en|paper (default en); a usage error beside --accel-cutoff. */
 int cli_cutoff_rule(const cli_args *a, bl_cutoff_rule *rule);
 /* The --cutoff option of the commands that filter accelerations. */

@@ -119,8 +119,8 @@ int bl_cmd_history(int argc, char **argv) {
     goto out;
   }
   FILE *tf = cli_table_stream(outs, 3); /* the table goes where no data go */
-  double requested = cutoff;
-  if ((rc = cli_cutoff(&cm.m, cutoff, rule, &cutoff))) goto out;
+  char fname[48];
+  if ((rc = cli_cutoff_named(&cm.m, cutoff, rule, &cutoff, fname, sizeof fname))) goto out;
 
   if (bl_solver_new_approach(&cm.m, as ? app : cm.m.solver.approach, &s, &err) != 0) {
     rc = cli_fail(&err);
@@ -171,8 +171,6 @@ int bl_cmd_history(int argc, char **argv) {
     fprintf(tf, "%10.4f %14.5f %10.4f %16.5f %16.5f %10.4f\n", h.x[i], 1e3 * row.w.value, row.w.t,
            row.a.value, row.af.value, row.af.t);
   }
-  char fname[48];
-  bl_response_filter_name(&cm.m, requested, rule, fname, sizeof fname);
   if (strncmp(fname, "filtered EN", 11) == 0)
     fprintf(tf, "filtered: zero-phase low-pass at %.1f Hz (EN: gain 0.995 at the frequency limit %.1f Hz, as `ballast "
             "check`)\n", cutoff, bl_spectrum_default_cutoff(&cm.m));

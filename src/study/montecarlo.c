@@ -145,7 +145,7 @@ typedef struct cache_entry {
   double cutoff;      /* the pair's acceleration cutoff [Hz] (bl_response_cutoff), 0 until known:
                        * found once per pair, not in every item (its default needs the bridge's
                        * complex modes, ~45 M instructions, as much as a short crossing) */
-  char filtered[48];  /* the filtered column's name for that cutoff (bl_response_filter_name) */
+  char filtered[48];  /* the filtered column's name for that cutoff (bl_response_cutoff_rule_find) */
 } cache_entry;
 
 struct bl_mc_cache {

@@ -107,13 +107,6 @@ double bl_response_cutoff(const bl_model *m, double requested_Hz) {
   return bl_response_cutoff_rule(m, requested_Hz, BL_CUTOFF_EN);
 }
 
-void bl_response_filter_name(const bl_model *m, double requested_Hz, bl_cutoff_rule rule, char *buf, size_t len) {
-  if (by_rule(m, requested_Hz) && rule == BL_CUTOFF_EN)
-    snprintf(buf, len, "filtered EN f_lim=%.1fHz", bl_spectrum_default_cutoff(m));
-  else
-    snprintf(buf, len, "filtered@%.1fHz", bl_response_cutoff_rule(m, requested_Hz, rule));
-}
-
 const char *bl_filter_name_or(const char *name, double cutoff_Hz, char *buf, size_t len) {
   if (name && *name) snprintf(buf, len, "%s", name);
   else snprintf(buf, len, "filtered@%.1fHz", cutoff_Hz);

@@ -360,15 +360,43 @@ static void print_warnings(const char *w) {
   }
 }
 
+/* Ctrl-C while the model loads (plugins, the model file, a long train's
+ * assembly and checks): the Lua code stops at once (bl_lua_interrupt from the
+ * handler), each step is followed by a look at cli_cancel, and the command
+ * ends with 130 saying what was interrupted (issue 25 item 12). */
+static int sig_installed; /* (Ctrl-C below) */
+
+static int setup_interrupted(const char *what, int owned) {
+  if (owned) cli_sigint_restore();
+  fprintf(stderr, "ballast: interrupted while %s: nothing computed, nothing written\n", what);
+  return CLI_INTERRUPTED;
+}
+
+static int setup_fail(const char *what, int owned, const bl_error *err) {
+  if (cli_cancel) return setup_interrupted(what, owned);
+  if (owned) cli_sigint_restore();
+  return cli_fail(err);
+}
+
+int cli_setup_check(const char *what) {
+  return cli_cancel ? setup_interrupted(what, 0) : 0;
+}
+
 int cli_model_load(const cli_args *a, const char *name, cli_model *cm) {
   memset(cm, 0, sizeof *cm);
   bl_error err;
   bl_error_clear(&err);
   snprintf(cm->name, sizeof cm->name, "%s", name);
-  if (bl_plugins_load(&cm->plugins, &err) != 0) return cli_fail(&err);
+  /* a command that stops on Ctrl-C has installed the handler already and
+   * keeps it (and the flag) for its solver set-up; for the others it lasts
+   * as long as the load */
+  int owned = !sig_installed;
+  if (owned) cli_sigint_install();
+#define SETUP_FAIL(what) setup_fail(what, owned, &err)
+  if (bl_plugins_load(&cm->plugins, &err) != 0 || cli_cancel) return SETUP_FAIL("loading the plugins");
   bl_model_defaults(&cm->m);
   cm->have_model = 1;
-  if (bl_model_load(cm->plugins, name, &cm->m, &err) != 0) return cli_fail(&err);
+  if (bl_model_load(cm->plugins, name, &cm->m, &err) != 0 || cli_cancel) return SETUP_FAIL("loading the model");
   int iset = find_opt(a->cmd, "set", 3);
   int nset = iset >= 0 ? a->nval[iset] : 0;
   for (int k = 0; k < nset; k++) {
@@ -380,7 +408,8 @@ int cli_model_load(const cli_args *a, const char *name, cli_model *cm) {
       return CLI_USAGE; /* a bad override is always a usage error */
     }
   }
-  if (nset > 0 && bl_plugins_resolve(cm->plugins, &cm->m, &err) != 0) return cli_fail(&err);
+  if ((nset > 0 && bl_plugins_resolve(cm->plugins, &cm->m, &err) != 0) || cli_cancel)
+    return SETUP_FAIL("resolving the train and the plugins");
   /* a single --approach replaces solver.approach before validation, so the
    * checks that depend on the solver (FE mesh, RK4 stability) see it */
   int iapp = find_opt(a->cmd, "approach", 8);
@@ -389,7 +418,10 @@ int cli_model_load(const cli_args *a, const char *name, cli_model *cm) {
     bl_approach app;
     if (bl_approach_parse(v, &app) == 0) cm->m.solver.approach = app;
   }
-  if (bl_model_validate(&cm->m, &err, cm->warnings, sizeof cm->warnings) != 0) return cli_fail(&err);
+  if (bl_model_validate(&cm->m, &err, cm->warnings, sizeof cm->warnings) != 0 || cli_cancel)
+    return SETUP_FAIL("checking the model");
+#undef SETUP_FAIL
+  if (owned) cli_sigint_restore();
   print_warnings(cm->warnings);
   return 0;
 }
@@ -768,6 +800,9 @@ static void on_sigint(int sig) {
     raise(SIGINT);
   }
   *sig_flag = 1;
+  /* Lua code (plugins, model files) stops at once; it runs only in the
+   * set-up of the commands that watch cli_cancel */
+  if (sig_flag == &cli_cancel) bl_lua_interrupt(1);
 }
 
 /* Ctrl-C sets *flag (cleared now); the previous action goes to *old. */
@@ -781,7 +816,11 @@ static int install_on(volatile int *flag, struct sigaction *old) {
   return sigaction(SIGINT, &sa, old) == 0;
 }
 
-void cli_sigint_install(void) { sig_installed = install_on(&cli_cancel, &old_int); }
+/* Once: a second call (the run after the set-up) keeps the flag, so that a
+ * Ctrl-C during the set-up is not lost. */
+void cli_sigint_install(void) {
+  if (!sig_installed) sig_installed = install_on(&cli_cancel, &old_int);
+}
 
 void cli_sigint_restore(void) {
   if (sig_installed) sigaction(SIGINT, &old_int, NULL);

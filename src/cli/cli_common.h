@@ -160,6 +160,10 @@ FILE *cli_table_stream(const char *const *paths, int n);
 /* Ctrl-C: the first sets cli_cancel (runs stop, results so far are kept);
  * a second one ends the program. */
 extern volatile int cli_cancel;
+/* After a set-up step of a command (the solver's preparation): when Ctrl-C
+ * was pressed, says "interrupted while WHAT: nothing computed" and returns
+ * 130; else 0. */
+int cli_setup_check(const char *what);
 void cli_sigint_install(void);
 void cli_sigint_restore(void);
 /* Around the plots (write-out): Ctrl-C sets cli_plot_cancel, which kills a

@@ -82,6 +82,7 @@ int bl_cmd_history(int argc, char **argv) {
   int dumb = cli_flag(&a, "dumb");
 
   cli_model cm;
+  cli_sigint_install(); /* Ctrl-C in the set-up too (issue 25 item 12) */
   if ((rc = cli_model_load(&a, a.pos[0], &cm))) {
     cli_model_free(&cm);
     return rc;
@@ -123,9 +124,10 @@ int bl_cmd_history(int argc, char **argv) {
   if ((rc = cli_cutoff_named(&cm.m, cutoff, rule, &cutoff, fname, sizeof fname))) goto out;
 
   if (bl_solver_new_approach(&cm.m, as ? app : cm.m.solver.approach, &s, &err) != 0) {
-    rc = cli_fail(&err);
+    rc = cli_cancel ? cli_setup_check("preparing the solver") : cli_fail(&err);
     goto out;
   }
+  if ((rc = cli_setup_check("preparing the solver"))) goto out;
   cli_sigint_install();
   bl_recorder rec = bl_history_recorder(&h);
   bl_run_opts opt = {.npoints = npts, .x = x, .cancel = &cli_cancel, .t_after = -1};

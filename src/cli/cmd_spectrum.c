@@ -248,6 +248,7 @@ int bl_cmd_spectrum(int argc, char **argv) {
   if (kxr && vary) return cli_usage("--kx-rule %s: not with --vary", kxr);
 
   cli_model cm;
+  cli_sigint_install(); /* Ctrl-C in the set-up too (issue 25 item 12) */
   if ((rc = cli_model_load(&a, a.pos[0], &cm))) {
     cli_model_free(&cm);
     return rc;
@@ -354,13 +355,21 @@ int bl_cmd_spectrum(int argc, char **argv) {
   for (int i = 0; i < njob && !cli_cancel; i++) {
     bl_solver *s = NULL;
     bl_approach ai = vary ? app[0] : app[i];
-    if (bl_solver_new_approach(vary ? &vm[i] : &cm.m, ai, &s, &err) != 0) {
+    if (bl_solver_new_approach(vary ? &vm[i] : &cm.m, ai, &s, &err) != 0 || cli_cancel) {
+      bl_solver_free(s);
       if (i == 0) {
+        rc = cli_cancel ? cli_setup_check("preparing the solver") : cli_fail(&err);
         cli_sigint_restore();
-        rc = cli_fail(&err);
         goto out;
       }
-      run_status = cli_fail(&err); /* the spectra before are still written */
+      /* the spectra before are still written */
+      if (cli_cancel) {
+        run_status = CLI_INTERRUPTED;
+        fprintf(stderr, "ballast: interrupted while preparing the solver of %s: %d of %d spectra computed, "
+                "writing them\n", labels[i], i, njob);
+      } else {
+        run_status = cli_fail(&err);
+      }
       break;
     }
     char what[160];

@@ -254,6 +254,11 @@ static int parse_train(pctx *c, bl_plugin *pl) {
     return fail(c, "cars", 1, "%s", err.msg);
   }
   for (int i = 1; i <= n; i++) {
+    /* a long train takes a while: Ctrl-C (bl_lua_interrupt) stops it here too */
+    if ((i & 1023) == 0 && bl_lua_box_interrupted()) {
+      lua_pop(L, 1);
+      return fail(c, "cars", 1, "interrupted at car %d of %d", i, n);
+    }
     lua_rawgeti(L, ct, i);
     int rc = parse_car(c, lua_gettop(L), i, &pl->train.cars[i - 1]);
     lua_pop(L, 1);

@@ -147,6 +147,14 @@ const eng_step *bl_eng_step_for(bl_integrator integ);
 /* The workspace (engine_ws.c): every array in one allocation, sized from
  * the solver, the structure and the run options; 0 or BL_ENOMEM. */
 int bl_eng_ws_alloc(eng_ws *w, int ncs, int kern_tables);
+/* The bytes bl_eng_ws_alloc takes for a crossing of s with npts output
+ * points, and the check of that size against BL_ENG_WS_MAX_BYTES made when
+ * a modal solver is prepared: a train whose workspace would exceed it is
+ * refused (BL_EINVAL, naming its cars, axles, the size and the limit)
+ * before anything of its size is allocated (issue 25 item 12). */
+#define BL_ENG_WS_MAX_BYTES ((size_t)2 << 30)
+size_t bl_eng_ws_bytes(const bl_solver *s, const bl_structure *st, int npts);
+int bl_eng_ws_check(const bl_solver *s, const bl_structure *st, bl_error *err);
 void bl_eng_ws_free(eng_ws *w);
 /* The train blocks (engine_cars.c): the ni internal DOFs of car j, and the
  * blocks of every car filled in (0, or -1 when the train's axles differ

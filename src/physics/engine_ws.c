@@ -4,6 +4,7 @@
  * one pointer and nothing is allocated while it integrates. */
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 #include "engine_impl.h"
 
 typedef struct layout {
@@ -108,6 +109,32 @@ int bl_eng_ws_alloc(eng_ws *w, int ncs, int kern_tables) {
   l.base = (char *)(((uintptr_t)w->mem + 63) & ~(uintptr_t)63), l.off = 0;
   place(w, &l, ncs, kern_tables);
   return 0;
+}
+
+size_t bl_eng_ws_bytes(const bl_solver *s, const bl_structure *st, int npts) {
+  eng_ws w;
+  memset(&w, 0, sizeof w);
+  w.s = s, w.st = st, w.na = s->axles.n, w.nq = st->nq, w.npts = npts;
+  w.ncar = w.na == 0 ? 0 : s->model.train.cars.ncars;
+  double cg[BL_STEP_NCOEF], cb[BL_STEP_NCOEF];
+  int ncs = bl_eng_step_for(s->model.solver.integrator)->coefs(s->model.solver.dt, cg, cb), kern = 0;
+  if (!st->sparse_d)
+    for (int i = 0; i < ncs; i++) kern |= st->kernel[i] != NULL;
+  layout l = {NULL, 0};
+  place(&w, &l, ncs, kern);
+  return l.off + 64;
+}
+
+int bl_eng_ws_check(const bl_solver *s, const bl_structure *st, bl_error *err) {
+  if (!st || s->axles.n <= 0) return 0;
+  size_t need = bl_eng_ws_bytes(s, st, 0);
+  if (need <= BL_ENG_WS_MAX_BYTES) return 0;
+  return bl_error_set(err, BL_EINVAL,
+                      "the train (train.name = \"%s\": %d cars, %d axles) is too long for the time integration: "
+                      "its workspace would need %.4g GiB, more than the limit of %.4g GiB (some arrays of the "
+                      "axle coupling grow with the square of the axle count); use a shorter train",
+                      s->model.train.name, s->model.train.cars.ncars, s->axles.n, (double)need / (1 << 30),
+                      (double)BL_ENG_WS_MAX_BYTES / (1 << 30));
 }
 
 void bl_eng_ws_free(eng_ws *w) {

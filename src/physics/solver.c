@@ -8,6 +8,7 @@
 #include "ballast/rail.h"
 #include "ballast/soil.h"
 #include "engine.h"
+#include "engine_impl.h"
 
 static const bl_solver_ops *ops_for(bl_approach a) {
   switch (a) {
@@ -82,6 +83,7 @@ static int solver_new(const bl_model *m, bl_approach a, int need_train, bl_solve
   if (s->model.train.cars.ncars > 0 && (rc = bl_train_axles(&s->model.train.cars, &s->axles, err))) goto fail;
   if ((rc = bl_model_profile(&s->model, &s->profile, err))) goto fail;
   if ((rc = ops->prepare(s, err))) goto fail;
+  if ((rc = bl_eng_ws_check(s, bl_modal_structure(s), err))) goto fail;
   *out = s;
   return 0;
 fail:

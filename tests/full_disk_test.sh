@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every writer on a full disk (issue 25 item 9): CSV, JSON, report.md, PNG,
-# the per-train CSV of the check, the seeds CSVs, verify's report, and from Lua ballast.plot,
-# m:save and ballast.write_csv.  A
+# the per-train CSV of the check, the seeds CSVs, verify's report, from Lua ballast.plot,
+# m:save and ballast.write_csv, and the workbench's PNG export.  A
 # failed write exits 1, keeps the old file byte for byte and leaves no
 # temporary file.  gnuplot exits 0 when its write fails, so the PNG cases
 # are the ones that need the PNG check (signature and IEND trailer).
@@ -91,5 +91,29 @@ sd=(spectrum paper-application --approach 2 --speeds 50:51 --seeds 1:2 --set irr
 case_ "seeds CSV" 0 "$d/st.csv" -- "$B" "${sd[@]}" --csv "$d/st.csv"
 case_ "per-seed CSV" 0 "$d/ps.csv" -- "$B" "${sd[@]}" --per-seed "$d/ps.csv"
 case_ "verify report" 0 "$d/ver/verification.md" -- "$B" verify --quick --no-plots --case a-smooth --out "$d/ver"
+# the workbench's PNG export (p) on a truncated disk: the status names the
+# failure, the old file stays, no temporary file (and the workbench goes on)
+if command -v gnuplot >/dev/null && command -v tmux >/dev/null; then
+  T="tmux -L ballast-fd-$$"
+  scr() { $T capture-pane -p -t w 2>/dev/null; }
+  waitscr() { local i=0; while [ $i -lt $(($2 * 10)) ]; do scr | grep -Eq -- "$1" && return 0; sleep 0.1; i=$((i + 1)); done; return 1; }
+  unfill
+  echo "old tui" >"$d/t.png"
+  $T new-session -d -s w -x 100 -y 30 "cd $tmp && '$(readlink -f "$B")' tui paper-verification; sleep 60"
+  if waitscr "ballast workbench" 30 && { $T send-keys -t w r; waitscr "run #1:" 300; }; then
+    fill 12
+    $T send-keys -t w p C-u
+    $T send-keys -t w -l -- "$d/t.png"
+    $T send-keys -t w Enter
+    if waitscr "PNG: .*(incomplete image|No space left|wrote no image)" 60; then ok; else
+      fail "workbench PNG on a full disk: no error in the status"; scr | tail -3; fi
+    unfill
+    [ "$(cat "$d/t.png")" = "old tui" ] && ok || fail "workbench PNG on a full disk: the old file changed"
+    find "$d" -name '.ballast-*' | grep -q . && fail "workbench PNG: temporary file left" || ok
+  else
+    fail "workbench PNG on a full disk: the workbench did not run"; scr | tail -5
+  fi
+  $T kill-server 2>/dev/null
+fi
 echo "$pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -482,6 +482,41 @@ keys q
 keys y
 finished 0 "quit (editing case)"
 
+# ---- 15. a slow PNG render: Esc kills gnuplot at once, the old file stays (issue 25 items 9, 24) ----
+# a gnuplot that hangs on the PNG terminal only (the plot pane's session draws as usual)
+mkdir -p "$WORK/fakebin"
+cat >"$WORK/fakebin/gnuplot" <<EOF
+#!/bin/sh
+[ -e "$WORK/slowpng" ] || exec "$(command -v gnuplot)" "\$@"
+echo \$\$ >"$WORK/gp.pid"
+exec sleep 120
+EOF
+chmod +x "$WORK/fakebin/gnuplot"
+rm -f "$WORK/slowpng" "$WORK/gp.pid"
+echo old >"$WORK/slow.png"
+PATH="$WORK/fakebin:$PATH" start 90 28 paper-verification
+check "slow PNG: opens" "ballast workbench.*paper-verification" 30
+keys r
+check "slow PNG: a run to export" "run #1:" 300
+touch "$WORK/slowpng"
+keys p C-u; text "$WORK/slow.png"; keys Enter
+i=0; while [ ! -s "$WORK/gp.pid" ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+gp=$(cat "$WORK/gp.pid" 2>/dev/null)
+t0=$(date +%s%N)
+keys Escape
+check "slow PNG: Esc cancels the render" "PNG: cancelled \(Esc\)" 5
+ms=$((($(date +%s%N) - t0) / 1000000))
+[ $ms -lt 3000 ] && ok "slow PNG: cancelled after $ms ms" || fail "slow PNG: cancelled after $ms ms"
+[ -n "$gp" ] && ! kill -0 "$gp" 2>/dev/null && ok "slow PNG: gnuplot killed" ||
+  { fail "slow PNG: gnuplot still running"; kill "$gp" 2>/dev/null; }
+[ "$(cat "$WORK/slow.png")" = old ] && ok "slow PNG: the old file kept" || fail "slow PNG: the old file replaced"
+ls -A "$WORK" | grep -q '^\.ballast-' && fail "slow PNG: temporary file left" || ok "slow PNG: no temporary file"
+rm -f "$WORK/slowpng"
+keys q
+sleep 1
+screen | grep -q "unsaved" && keys y
+finished 0 "quit (slow PNG case)"
+
 if [ "$fails" -gt 0 ]; then
   say "tui_test: $fails failure(s)"
   exit 1

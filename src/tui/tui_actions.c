@@ -6,6 +6,8 @@
 #include "ballast/output.h"
 #include "plugins_internal.h"
 #include "tui_actions.h"
+#include "tui_keywatch.h"
+#include <unistd.h>
 
 /* "approach2" -> "Approach 2", as the title bar and the CLI name solvers */
 static void solver_text(const char *sv, char *out, size_t len) {
@@ -200,7 +202,15 @@ int tui_export_png(tui_app *a, const char *path, bl_error *err) {
     pd.plot.key = n > 4 ? BL_KEY_BELOW_COLUMNS : BL_KEY_BELOW;
     snprintf(pd.title, sizeof pd.title, "%s", t);
     snprintf(pd.ylabel, sizeof pd.ylabel, "%s", tui_quantity_axis(a->quantity, vis[0]->kind == TUI_RUN_HISTORY));
+    /* a slow render (a large figure, a busy machine) is not waited for:
+     * Esc or Ctrl-C kills gnuplot at once and the old file stays */
+    tui_keywatch kw;
+    tui_keywatch_start(&kw, STDIN_FILENO);
+    bl_plot_set_cancel(&kw.cancel);
     rc = bl_plot_png(&pd.plot, path, err);
+    bl_plot_set_cancel(NULL);
+    tui_keywatch_stop(&kw);
+    if (rc == BL_ECANCEL) bl_error_set(err, BL_ECANCEL, "cancelled (Esc): '%s' not written, an old file is left as it was", path);
   }
   tui_plot_free(&pd);
   return rc;

@@ -8,7 +8,7 @@ target_include_directories(fuzz_replay PRIVATE ${FUZZ_DIR} ${CMAKE_SOURCE_DIR}/s
 target_link_libraries(fuzz_replay PRIVATE ballast_lua)
 # the presets seed the model-file corpus too
 add_test(NAME fuzz_replay COMMAND fuzz_replay -n 40 model ${FUZZ_DIR}/corpus/model ${CMAKE_SOURCE_DIR}/share/ballast/models
-         csv ${FUZZ_DIR}/corpus/csv)
+         csv ${FUZZ_DIR}/corpus/csv plugin ${FUZZ_DIR}/corpus/plugin)
 set_tests_properties(fuzz_replay PROPERTIES TIMEOUT 600)
 
 option(BALLAST_FUZZ "Build the libFuzzer target fuzz_ballast (needs clang)" OFF)

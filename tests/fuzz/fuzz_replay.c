@@ -5,7 +5,7 @@
  * of interesting bytes such as '{', NUL, CR, 0xff).  Same corpus, same N,
  * same inputs: a failure found in CI is reproduced by the same command.
  *
- *   fuzz_replay [-n N] model DIR_OR_FILE... [csv DIR_OR_FILE...]
+ *   fuzz_replay [-n N] model DIR_OR_FILE... [csv DIR_OR_FILE...] [plugin DIR_OR_FILE...]
  */
 #include <dirent.h>
 #include <stdint.h>
@@ -129,10 +129,11 @@ int main(int argc, char **argv) {
     if (!strcmp(argv[i], "-n") && i + 1 < argc) nmut = atoi(argv[++i]);
     else if (!strcmp(argv[i], "model")) csv = 0;
     else if (!strcmp(argv[i], "csv")) csv = 1;
+    else if (!strcmp(argv[i], "plugin")) csv = 2; /* (the field is the input's kind) */
     else add_path(argv[i], csv);
   }
   if (ninputs == 0) {
-    fprintf(stderr, "usage: fuzz_replay [-n N] model DIR... [csv DIR...]\n");
+    fprintf(stderr, "usage: fuzz_replay [-n N] model DIR... [csv DIR...] [plugin DIR...]\n");
     return 2;
   }
   size_t cap = 1 << 16;
@@ -140,7 +141,8 @@ int main(int argc, char **argv) {
   long runs = 0;
   for (int i = 0; i < ninputs; i++) {
     const input *in = &inputs[i];
-    int (*target)(const uint8_t *, size_t) = in->csv ? fuzz_irregularity_csv : fuzz_model_file;
+    int (*target)(const uint8_t *, size_t) =
+        in->csv == 2 ? fuzz_plugin_file : in->csv ? fuzz_irregularity_csv : fuzz_model_file;
     target(in->data, in->size);
     runs++;
     rng_state = 0x5EEDull + (uint64_t)i * 1000003ull; /* per input: adding inputs keeps the others' mutants */

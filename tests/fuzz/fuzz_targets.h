@@ -5,5 +5,6 @@
 #include <stdint.h>
 int fuzz_model_file(const uint8_t *data, size_t size);
 int fuzz_irregularity_csv(const uint8_t *data, size_t size);
+int fuzz_plugin_file(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 #endif

@@ -1,0 +1,2 @@
+-- a file named for nothing that fails before returning
+error("no train here\27[31m\r")

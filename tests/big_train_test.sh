@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # big_train_test.sh BALLAST SRCDIR - a train as long as the limits allow
-# (99,990 ten-DOF cars, 399,960 axles; issue 25 item 12): every solver
-# refuses it before allocating anything of its size, with a message naming
-# the cars, the axles, the workspace and the limit (or the FE its own step
-# limits), within seconds; Ctrl-C during its set-up (plugin load, train
+# (99,990 ten-DOF cars, 399,960 axles; issue 25 item 12): Approach 2 and the
+# bridge-only model run it (their workspace grows linearly with the train)
+# and Ctrl-C stops the run at once; Approach 1 (its rail-mode tables hold
+# every pair of axles) refuses it before allocating anything of its size,
+# naming the cars, the axles, the workspace and the limit; the FE reference
+# refuses it by its own step limits; a history of it is refused as out of
+# memory, not attempted; Ctrl-C during the set-up (plugin load, train
 # assembly and checks, solver preparation) ends the command at once with
-# exit 130 and what was interrupted; a shorter train still runs and stops on
-# Ctrl-C between steps.  Fast enough for the sanitizer build.
+# exit 130 and what was interrupted.  Fast enough for the sanitizer build.
 set -u
 ballast=$(readlink -f "$1")
 tmp=$(mktemp -d /tmp/ballast-bigtrain.XXXXXX)
@@ -15,8 +17,10 @@ cd "$tmp" || exit 1
 fails=0
 fail() { echo "FAIL [$1] $2"; fails=$((fails + 1)); }
 san() { grep -q 'runtime error\|ERROR: AddressSanitizer\|LeakSanitizer' "$1"; }
+# a failed huge allocation must come back as NULL under ASan too
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}allocator_may_return_null=1"
 
-mkdir -p long/trains mid/trains slow/trains
+mkdir -p long/trains slow/trains
 train() { # DIR NAME NCARS [LUA run first]
   cat >"$1/trains/$2.lua" <<LUA
 ${4:-}
@@ -30,24 +34,20 @@ return { kind = "train", name = "$2", cars = cars }
 LUA
 }
 train long long 99990
-train mid mid 300
 # a plugin that computes for about a second first: Ctrl-C lands in the set-up
 train slow slow 99990 'local x = 0 for i = 1, 2e7 do x = x + i end'
 M=paper-application
 
-# ---- refused before the workspace is allocated ------------------------------------
-for app in 1 2 bridge; do
-  rc=0; t0=$(date +%s%N)
-  BALLAST_PLUGIN_PATH=$tmp/long timeout 120 "$ballast" history $M --approach $app --speed 60 \
-    --set train.name=long --csv "h$app.csv" >out 2>err || rc=$?
-  ms=$((($(date +%s%N) - t0) / 1000000))
-  { [ $rc -eq 2 ] && grep -q '^ballast: the train (train.name = "long": 99990 cars, 399960 axles) is too long' err &&
-    grep -q 'more than the limit of 2 GiB' err && [ ! -e "h$app.csv" ] && ! san err; } ||
-    { fail "refuse-$app" "exit $rc: $(head -c 300 err)"; }
-  echo "history --approach $app: refused in $ms ms"
-  [ "$app" = 1 ] && ref_ms=$ms
-done
-rc=0; BALLAST_PLUGIN_PATH=$tmp/long timeout 120 "$ballast" spectrum $M --approach 2 --speeds 50:60:5 \
+# ---- Approach 1: refused before the workspace is allocated -----------------------
+rc=0; t0=$(date +%s%N)
+BALLAST_PLUGIN_PATH=$tmp/long timeout 120 "$ballast" history $M --approach 1 --speed 60 \
+  --set train.name=long --csv h1.csv >out 2>err || rc=$?
+ref_ms=$((($(date +%s%N) - t0) / 1000000))
+{ [ $rc -eq 2 ] && grep -q '^ballast: the train (train.name = "long": 99990 cars, 399960 axles) is too long' err &&
+  grep -q 'more than the limit of 2 GiB' err && [ ! -e h1.csv ] && ! san err; } ||
+  fail refuse-1 "exit $rc: $(head -c 300 err)"
+echo "history --approach 1: refused in $ref_ms ms"
+rc=0; BALLAST_PLUGIN_PATH=$tmp/long timeout 120 "$ballast" spectrum $M --approach 1 --speeds 50:60:5 \
   --set train.name=long --csv s.csv >out 2>err || rc=$?
 { [ $rc -eq 2 ] && grep -q 'is too long for the time integration' err && [ ! -e s.csv ] && ! san err; } ||
   fail refuse-spectrum "exit $rc: $(head -c 300 err)"
@@ -108,9 +108,13 @@ for f in 50 70 85 95; do
   san err && fail "sigint-setup-$d" "sanitizer report"
 done
 
-# ---- a shorter train (300 cars, 1200 axles) runs, and Ctrl-C stops it --------------
-sigint_at sigint-run 3 mid spectrum $M --approach 2 --speeds 60 --set train.name=mid --csv r.csv &&
-  { grep -q '^ballast: interrupted' err && ! grep -q 'too long' err || fail sigint-run "message: $(head -c 300 err)"; }
+# ---- Approach 2 and the bridge-only model run it; Ctrl-C stops the run ----------
+for app in 2 bridge; do
+  sigint_at "sigint-run-$app" $(awk -v ms="$ref_ms" 'BEGIN { printf "%.2f", 2.5 * ms / 1000 }') long \
+    spectrum $M --approach $app --speeds 60 --set train.name=long --csv r$app.csv &&
+    { grep -q '^ballast: interrupted' err && ! grep -q 'too long\|out of memory' err ||
+      fail "sigint-run-$app" "message: $(head -c 300 err)"; }
+done
 set +m
 
 if [ $fails -ne 0 ]; then

@@ -76,6 +76,13 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   if (!w.sp && !(xtra && xtra->direct_woodbury))
     for (int i = 0; i < ncs; i++) kern |= st->kernel[i] != NULL;
   if (bl_eng_ws_alloc(&w, ncs, kern)) return bl_error_set(err, BL_ENOMEM, "out of memory (integrator workspace)");
+  /* the set-up of a long train takes a while too: cancellation is looked at
+   * between its parts (issue 25 item 12) */
+#define SETUP_CANCELLED() (opt->cancel && *opt->cancel)
+  if (SETUP_CANCELLED()) {
+    rc = bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s while setting up the time integration", v);
+    goto done;
+  }
   if (bl_eng_cars_init(&w)) {
     rc = bl_error_set(err, BL_EINVAL, "the train's axles differ from the solver's axle list (%d axles)", na);
     goto done;
@@ -84,11 +91,17 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   double *d = w.d, *vel = w.vel, *a = w.a;
   for (int i = 0; i < w.npts; i++)
     for (int m = 0; m < st->nb; m++) bl_bridge_mode_eval(st->bm, m, opt->x[i], &w.phi[(size_t)i * st->nb + m], NULL, NULL);
-  for (int i = 0; i < ncs; i++)
+  for (int i = 0; i < ncs; i++) {
+    if (SETUP_CANCELLED()) {
+      rc = bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s while setting up the time integration", v);
+      goto done;
+    }
     if (bl_eng_coefs_init(&w, &w.cs[i], cg[i], cb[i], kern ? st->kernel[i] : NULL)) {
       rc = bl_error_set(err, BL_ENUM, "cannot factor the system matrices at speed %g m/s", v);
       goto done;
     }
+  }
+#undef SETUP_CANCELLED
   double t_after = opt->t_after >= 0 ? opt->t_after : s->model.solver.t_after;
   bl_run_times(s, v, t_after, info);
   long nsteps;
@@ -141,7 +154,9 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
       rc = bl_recorder_stopped(rs, v, t1, err);
       goto done;
     }
-    if (opt->cancel && (step & 255) == 0 && *opt->cancel) {
+    /* every step: a step of a long train (every axle's position, every car) can take
+     * milliseconds (issue 25 item 12) */
+    if (opt->cancel && *opt->cancel) {
       rc = bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s, t = %.4f s", v, t1);
       goto done;
     }

@@ -190,6 +190,7 @@ static inline __attribute__((always_inline)) int accel_t(eng_ws *w, const eng_co
     w->on[k] = (x >= st->x_lo && x <= st->x_hi);
     w->slot[k] = -1;
     if (w->on[k]) {
+      if (nr >= w->nslot) return -1; /* more axles on the track than their spacings allow (engine_ws.c) */
       w->slot[k] = nr, w->sax[nr] = k;
       double *g = w->G + (size_t)nr * nq, *g1 = w->G1 + (size_t)nr * nq, *g2 = w->G2 + (size_t)nr * nq;
       w->gz[nr] = (unsigned char)(st->contact(st, k, x, g, g1, g2) && !w->full_elim);

@@ -58,6 +58,8 @@ struct eng_ws {
   const bl_structure *st;
   double v, vc;               /* speed; speed in the convective terms (0 drops them) */
   int nq, nz, na, ncar;
+  int nslot;                  /* the most axles on the track at one time: the rows of G and the
+                               * size of every array indexed by slot (bl_eng_ws_alloc) */
   int n;                      /* nq + nz: the length of the state vectors */
   int sp, nb;                 /* sparse contact vectors (Approach 2): d-part of g_k is e_k */
   eng_car *cars;
@@ -148,7 +150,7 @@ const eng_step *bl_eng_step_for(bl_integrator integ);
  * the solver, the structure and the run options; 0 or BL_ENOMEM. */
 int bl_eng_ws_alloc(eng_ws *w, int ncs, int kern_tables);
 /* The bytes bl_eng_ws_alloc takes for a crossing of s with npts output
- * points, and the check of that size against BL_ENG_WS_MAX_BYTES made when
+ * points (0: out of memory finding it), and the check of that size against BL_ENG_WS_MAX_BYTES made when
  * a modal solver is prepared: a train whose workspace would exceed it is
  * refused (BL_EINVAL, naming its cars, axles, the size and the limit)
  * before anything of its size is allocated (issue 25 item 12). */

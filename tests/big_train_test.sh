@@ -47,6 +47,11 @@ ref_ms=$((($(date +%s%N) - t0) / 1000000))
   grep -q 'more than the limit of 2 GiB' err && [ ! -e h1.csv ] && ! san err; } ||
   fail refuse-1 "exit $rc: $(head -c 300 err)"
 echo "history --approach 1: refused in $ref_ms ms"
+# the bound on the time from Ctrl-C to the exit: 2.5 s, or more in a slower
+# build (the sanitizers: about 4 times slower), scaled by how long the
+# refusal above took (about 5 s in the Release build on 2 busy cores)
+lim_ms=$((ref_ms * 2 / 5)); [ $lim_ms -lt 2500 ] && lim_ms=2500
+echo "Ctrl-C must end a command within $lim_ms ms"
 rc=0; BALLAST_PLUGIN_PATH=$tmp/long timeout 120 "$ballast" spectrum $M --approach 1 --speeds 50:60:5 \
   --set train.name=long --csv s.csv >out 2>err || rc=$?
 { [ $rc -eq 2 ] && grep -q 'is too long for the time integration' err && [ ! -e s.csv ] && ! san err; } ||
@@ -73,8 +78,8 @@ sigint_at() { # NAME DELAY DIR ARGS...: Ctrl-C after DELAY s
   wait $pid || rc=$?
   local ms=$((($(date +%s%N) - t0) / 1000000))
   echo "$name: exit $rc $ms ms after Ctrl-C: $(head -c 120 err)"
-  if [ $rc -ne 130 ] || [ $ms -gt 2500 ] || san err; then
-    fail "$name" "exit $rc $ms ms after Ctrl-C, want 130 within ~2 s: $(head -c 300 err)"
+  if [ $rc -ne 130 ] || [ $ms -gt $lim_ms ] || san err; then
+    fail "$name" "exit $rc $ms ms after Ctrl-C, want 130 within $lim_ms ms: $(head -c 300 err)"
     return 1
   fi
   return 0
@@ -101,7 +106,7 @@ for f in 50 70 85 95; do
   ms=$((($(date +%s%N) - t0) / 1000000))
   echo "sigint-setup at $d s: exit $rc $ms ms: $(head -c 120 err)"
   if [ $rc -eq 130 ]; then
-    grep -q '^ballast: interrupted while' err && [ $ms -le 2500 ] || fail "sigint-setup-$d" "$ms ms: $(head -c 300 err)"
+    grep -q '^ballast: interrupted while' err && [ $ms -le $lim_ms ] || fail "sigint-setup-$d" "$ms ms: $(head -c 300 err)"
   else
     [ $rc -eq 2 ] && grep -q 'is too long' err || fail "sigint-setup-$d" "exit $rc: $(head -c 300 err)"
   fi

@@ -64,6 +64,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
   w.s = s, w.st = st, w.v = v, w.vc = (xtra && xtra->no_convective) ? 0.0 : v, w.sp = st->sparse_d, w.nb = st->nb,
   w.nq = st->nq, w.na = (xtra && xtra->no_train) ? 0 : s->axles.n, w.Pst = s->axles.load_N;
   w.no_forces = opt->no_forces;
+  w.cancel = opt->cancel;
   w.full_elim = xtra && xtra->full_elimination;
   w.n_dec = xtra ? xtra->n_decoupled : NULL;
   w.npts = opt->npoints;
@@ -83,8 +84,9 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
     rc = bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s while setting up the time integration", v);
     goto done;
   }
-  if (bl_eng_cars_init(&w)) {
-    rc = bl_error_set(err, BL_EINVAL, "the train's axles differ from the solver's axle list (%d axles)", na);
+  if ((rc = bl_eng_cars_init(&w))) {
+    rc = rc == -3 ? bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s while setting up the time integration", v)
+                  : bl_error_set(err, BL_EINVAL, "the train's axles differ from the solver's axle list (%d axles)", na);
     goto done;
   }
   int n = w.n = nq + w.nz;
@@ -96,8 +98,9 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
       rc = bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s while setting up the time integration", v);
       goto done;
     }
-    if (bl_eng_coefs_init(&w, &w.cs[i], cg[i], cb[i], kern ? st->kernel[i] : NULL)) {
-      rc = bl_error_set(err, BL_ENUM, "cannot factor the system matrices at speed %g m/s", v);
+    if ((rc = bl_eng_coefs_init(&w, &w.cs[i], cg[i], cb[i], kern ? st->kernel[i] : NULL))) {
+      rc = rc == -3 ? bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s while setting up the time integration", v)
+                    : bl_error_set(err, BL_ENUM, "cannot factor the system matrices at speed %g m/s", v);
       goto done;
     }
   }

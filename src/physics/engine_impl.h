@@ -104,6 +104,7 @@ struct eng_ws {
   const eng_coefs **bmcs;
   double *P;                 /* contact forces output */
   int no_forces;             /* bl_run_opts.no_forces */
+  volatile const int *cancel; /* bl_run_opts.cancel: also looked at in the per-car set-up (-3) */
   int full_elim;             /* bl_engine_extra.full_elimination */
   long *n_dec;               /* bl_engine_extra.n_decoupled */
   unsigned char *idle;       /* per car: not integrated in this call (car_idle) */

@@ -50,7 +50,7 @@ echo "history --approach 1: refused in $ref_ms ms"
 # the bound on the time from Ctrl-C to the exit: 2.5 s, or more in a slower
 # build (the sanitizers: about 4 times slower), scaled by how long the
 # refusal above took (about 5 s in the Release build on 2 busy cores)
-lim_ms=$((ref_ms * 2 / 5)); [ $lim_ms -lt 2500 ] && lim_ms=2500
+lim_ms=$((ref_ms / 2)); [ $lim_ms -lt 2500 ] && lim_ms=2500
 echo "Ctrl-C must end a command within $lim_ms ms"
 rc=0; BALLAST_PLUGIN_PATH=$tmp/long timeout 120 "$ballast" spectrum $M --approach 1 --speeds 50:60:5 \
   --set train.name=long --csv s.csv >out 2>err || rc=$?

@@ -38,22 +38,50 @@ static void file_error(const char *name, const bl_plugins *p, bl_error *err) {
   bl_model_free(&f);
 }
 
+/* Ctrl-C while the model loads (plugins, the model file, a long train's
+ * assembly and checks): the Lua code stops at once (bl_lua_interrupt from the
+ * handler), each step is followed by a look at cli_cancel, and the command
+ * ends with 130 saying what was interrupted. */
+static int setup_interrupted(const char *what, int owned) {
+  if (owned) cli_sigint_restore();
+  fprintf(stderr, "ballast: interrupted while %s: nothing computed, nothing written\n", what);
+  return CLI_INTERRUPTED;
+}
+
+static int setup_fail(const char *what, int owned, const bl_error *err) {
+  if (cli_cancel) return setup_interrupted(what, owned);
+  if (owned) cli_sigint_restore();
+  return cli_fail(err);
+}
+
+int cli_setup_check(const char *what) { return cli_cancel ? setup_interrupted(what, 0) : 0; }
+
 int cli_model_load(const cli_args *a, const char *name, cli_model *cm) {
   memset(cm, 0, sizeof *cm);
   bl_error err;
   bl_error_clear(&err);
   snprintf(cm->name, sizeof cm->name, "%s", name);
-  if (bl_plugins_load(&cm->plugins, &err) != 0) return cli_fail(&err);
+  /* a command that stops on Ctrl-C has installed the handler already and
+   * keeps it (and the flag) for its solver set-up; for the others it lasts
+   * as long as the load */
+  int owned = !cli_sigint_installed();
+  if (owned) cli_sigint_install();
+#define SETUP_FAIL(what) setup_fail(what, owned, &err)
+  if (bl_plugins_load(&cm->plugins, &err) != 0 || cli_cancel) return SETUP_FAIL("loading the plugins");
   cm->have_model = 1;
-  if (bl_model_load(name, &cm->m, &err) != 0) return cli_fail(&err);
+  if (bl_model_load(name, &cm->m, &err) != 0 || cli_cancel) return SETUP_FAIL("loading the model");
   const char *const *sets;
   int nset = cli_values_of(a, "set", &sets);
   for (int k = 0; k < nset; k++) {
     const char *s = sets[k];
-    if (!strchr(s, '=')) return cli_usage("--set: '%s' is not PATH=VALUE (e.g. ballast.kx=26.4e6)", s);
+    if (!strchr(s, '=')) {
+      if (owned) cli_sigint_restore();
+      return cli_usage("--set: '%s' is not PATH=VALUE (e.g. ballast.kx=26.4e6)", s);
+    }
     if (bl_model_apply_set(&cm->m, s, &err) != 0) {
       bl_error_prefix(&err, "--set %s: ", s);
       cli_message("ballast: ", err.msg);
+      if (owned) cli_sigint_restore();
       return CLI_USAGE; /* a bad override is always a usage error */
     }
   }
@@ -67,11 +95,14 @@ int cli_model_load(const cli_args *a, const char *name, cli_model *cm) {
     bl_approach app;
     if (bl_approach_parse(v, &app) == 0) cm->m.solver.approach = app, overridden = 1;
   }
-  if (bl_model_ready(cm->plugins, &cm->m, cm->warnings, sizeof cm->warnings, &err) != 0) {
+  if (bl_model_ready(cm->plugins, &cm->m, cm->warnings, sizeof cm->warnings, &err) != 0 || cli_cancel) {
+    if (cli_cancel) return SETUP_FAIL("resolving and checking the model");
     if (overridden) file_error(name, cm->plugins, &err);
     else bl_model_locate_error(&cm->m, &err);
-    return cli_fail(&err);
+    return SETUP_FAIL("checking the model");
   }
+#undef SETUP_FAIL
+  if (owned) cli_sigint_restore();
   print_warnings(cm->warnings);
   return 0;
 }

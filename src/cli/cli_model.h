@@ -19,4 +19,9 @@ typedef struct cli_model {
 int cli_model_load(const cli_args *a, const char *name, cli_model *cm);
 void cli_model_free(cli_model *cm);
 
+/* After a set-up step of a command (the solver's preparation): when Ctrl-C
+ * was pressed, says "interrupted while WHAT: nothing computed" and returns
+ * 130; else 0. */
+int cli_setup_check(const char *what);
+
 #endif

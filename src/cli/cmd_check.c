@@ -222,11 +222,8 @@ int bl_cmd_check(int argc, char **argv) {
   if ((rc = cli_double(&a, "fractile", "%", &o.fractile_pct))) return rc;
   if (!(o.fractile_pct > 0 && o.fractile_pct <= 100))
     return cli_usage("--fractile: %s %% is not allowed (0 < P <= 100)", bl_fmt_num(o.fractile_pct, (char[BL_NUM_BUF]){0}));
-  if (o.nseeds && o.nseeds < bl_mc_fractile_seeds_needed(o.fractile_pct))
-    /* as spectrum --fractiles: too few seeds for the fractile */
-    fprintf(stderr, "warning: --fractile %g with %d seeds: the %g %% fractile needs at least %d seeds to mean more "
-                    "than the largest values (it interpolates between the two largest here)\n",
-            o.fractile_pct, o.nseeds, o.fractile_pct, bl_mc_fractile_seeds_needed(o.fractile_pct));
+  /* too few seeds for the fractile: one note, the core's (bl_check_run), in
+   * the report, the JSON and Lua's result alike */
   cli_run ro; /* the check's table has --points and --threads of these */
   if ((rc = cli_run_options(&a, 1, &ro))) return rc;
   if (ro.points) o.npoints = ro.points;
@@ -265,6 +262,7 @@ int bl_cmd_check(int argc, char **argv) {
                          kxr);
 
   cli_model cm;
+  cli_sigint_install(); /* Ctrl-C in the set-up too (issue 25 item 12) */
   if ((rc = cli_model_load(&a, a.pos[0], &cm))) {
     cli_model_free(&cm);
     return rc;

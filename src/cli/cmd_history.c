@@ -82,6 +82,7 @@ int bl_cmd_history(int argc, char **argv) {
   int dumb = cli_flag(&a, "dumb");
 
   cli_model cm;
+  cli_sigint_install(); /* Ctrl-C in the set-up too (issue 25 item 12) */
   if ((rc = cli_model_load(&a, a.pos[0], &cm))) {
     cli_model_free(&cm);
     return rc;
@@ -119,13 +120,14 @@ int bl_cmd_history(int argc, char **argv) {
     goto out;
   }
   FILE *tf = cli_table_stream(outs, 3); /* the table goes where no data go */
-  double requested = cutoff;
-  if ((rc = cli_cutoff(&cm.m, cutoff, rule, &cutoff))) goto out;
+  char fname[48];
+  if ((rc = cli_cutoff_named(&cm.m, cutoff, rule, &cutoff, fname, sizeof fname))) goto out;
 
   if (bl_solver_new_approach(&cm.m, app_given ? app : cm.m.solver.approach, &s, &err) != 0) {
-    rc = cli_fail(&err);
+    rc = cli_cancel ? cli_setup_check("preparing the solver") : cli_fail(&err);
     goto out;
   }
+  if ((rc = cli_setup_check("preparing the solver"))) goto out;
   cli_sigint_install();
   bl_recorder rec = bl_history_recorder(&h);
   bl_run_opts opt = {.npoints = npts, .x = x, .cancel = &cli_cancel, .t_after = -1};
@@ -171,8 +173,6 @@ int bl_cmd_history(int argc, char **argv) {
     fprintf(tf, "%10.4f %14.5f %10.4f %16.5f %16.5f %10.4f\n", h.x[i], 1e3 * row.pk[BL_QTY_DISP].value, row.pk[BL_QTY_DISP].t,
            row.pk[BL_QTY_ACC].value, row.pk[BL_QTY_ACC_FILTERED].value, row.pk[BL_QTY_ACC_FILTERED].t);
   }
-  char fname[48];
-  bl_response_filter_name(&cm.m, requested, rule, fname, sizeof fname);
   if (strncmp(fname, "filtered EN", 11) == 0)
     fprintf(tf, "filtered: zero-phase low-pass at %.1f Hz (EN: gain 0.995 at the frequency limit %.1f Hz, as `ballast "
             "check`)\n", cutoff, bl_response_freq_limit(&cm.m));

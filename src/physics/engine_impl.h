@@ -58,6 +58,8 @@ struct eng_ws {
   const bl_structure *st;
   double v, vc;               /* speed; speed in the convective terms (0 drops them) */
   int nq, nz, na, ncar;
+  int nslot;                  /* the most axles on the track at one time: the rows of G and the
+                               * size of every array indexed by slot (bl_eng_ws_alloc) */
   int n;                      /* nq + nz: the length of the state vectors */
   int sp, nb;                 /* sparse contact vectors (Approach 2): d-part of g_k is e_k */
   eng_car *cars;
@@ -102,6 +104,7 @@ struct eng_ws {
   const eng_coefs **bmcs;
   double *P;                 /* contact forces output */
   int no_forces;             /* bl_run_opts.no_forces */
+  volatile const int *cancel; /* bl_run_opts.cancel: also looked at in the per-car set-up (-3) */
   int full_elim;             /* bl_engine_extra.full_elimination */
   long *n_dec;               /* bl_engine_extra.n_decoupled */
   unsigned char *idle;       /* per car: not integrated in this call (car_idle) */
@@ -147,6 +150,14 @@ const eng_step *bl_eng_step_for(bl_integrator integ);
 /* The workspace (engine_ws.c): every array in one allocation, sized from
  * the solver, the structure and the run options; 0 or BL_ENOMEM. */
 int bl_eng_ws_alloc(eng_ws *w, int ncs, int kern_tables);
+/* The bytes bl_eng_ws_alloc takes for a crossing of s with npts output
+ * points (0: out of memory finding it), and the check of that size against BL_ENG_WS_MAX_BYTES made when
+ * a modal solver is prepared: a train whose workspace would exceed it is
+ * refused (BL_EINVAL, naming its cars, axles, the size and the limit)
+ * before anything of its size is allocated (issue 25 item 12). */
+#define BL_ENG_WS_MAX_BYTES ((size_t)2 << 30)
+size_t bl_eng_ws_bytes(const bl_solver *s, const bl_structure *st, int npts);
+int bl_eng_ws_check(const bl_solver *s, const bl_structure *st, bl_error *err);
 void bl_eng_ws_free(eng_ws *w);
 /* The train blocks (engine_cars.c): the ni internal DOFs of car j, and the
  * blocks of every car filled in (0, or -1 when the train's axles differ

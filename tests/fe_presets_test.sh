@@ -60,11 +60,8 @@ for f in "$src"/share/ballast/models/*.lua; do
       refused "$p history 60 m/s" -- history "$p" --approach fe --speed 60
       refused "$p spectrum" -- spectrum "$p" --approach fe --speeds 60:61:1 ;;
     three-span-chain)
-      # the FE takes one span only so far: a usage error naming bridge.spans, no number
-      rc=0; timeout 60 "$ballast" history "$p" --approach fe --speed 60 >"$tmp/out" 2>"$tmp/err" || rc=$?
-      [ "$rc" -eq 2 ] || fail "[$p] exit status $rc, want 2"
-      grep -q '^ballast: bridge.spans' "$tmp/err" || fail "[$p] no message naming bridge.spans"
-      [ -s "$tmp/out" ] && fail "[$p] output on stdout" ;;
+      # the FE takes the chain (issue 22); dt = 1 ms as paper-application: 60 m/s refused
+      refused "$p history 60 m/s" -- history "$p" --approach fe --speed 60 ;;
     *) fail "[$p] preset without an FE case in fe_presets_test.sh" ;;
   esac
 done

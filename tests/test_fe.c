@@ -15,17 +15,9 @@
 #include "ballast/ballast.h"
 #include "solver_impl.h"
 #include "fe.h"
+#include "fe_fixtures.h"
 
 /* ---- helpers -------------------------------------------------------------- */
-static void car_msd2(bl_model *m) {
-  bl_error err;
-  bl_train_free(&m->train.cars);
-  assert_int_equal(bl_train_init(&m->train.cars, "msd2", 1, &err), 0);
-  bl_car *c = &m->train.cars.cars[0];
-  c->kind = BL_CAR_2DOF; /* Table 2 */
-  c->ms = 15125; c->ma = 1800; c->ka = 1.764e6; c->ca = 4.8e4;
-  assert_int_equal(bl_train_finish(&m->train.cars, &err), 0);
-}
 
 static void car_loads(bl_model *m, int n, const double *off, const double *load) {
   bl_error err;

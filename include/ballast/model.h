@@ -108,7 +108,8 @@ int bl_model_check(const bl_model *m, bl_error *err);
 int bl_model_is_chain(const bl_model *m);
 
 /* Derived quantities. */
-double bl_model_rail_length(const bl_model *m);       /* Lr = Lb + 2 L0 */
+double bl_model_deck_length(const bl_model *m);       /* Lb, or the chain's total length sum L_s */
+double bl_model_rail_length(const bl_model *m);       /* Lr = Lb + 2 L0 (Lb: the deck length) */
 double bl_model_bridge_rhoA(const bl_model *m);       /* rhoAb minus sleeper mass */
 double bl_model_rail_rhoA(const bl_model *m);         /* rhoAr plus sleeper mass */
 /* The profile of the model (caller frees). */

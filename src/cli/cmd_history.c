@@ -102,7 +102,7 @@ int bl_cmd_history(int argc, char **argv) {
     rc = cli_usage("history: no speed (give --speed V in m/s; the model's study.speed is %g)", v);
     goto out;
   }
-  double L = cm.m.bridge.L;
+  double L = bl_model_deck_length(&cm.m); /* a chain: the whole deck */
   if (cli_str(&a, "at")) {
     if ((rc = cli_parse_points(cli_str(&a, "at"), L, &x, &npts))) goto out;
   } else {

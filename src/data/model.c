@@ -55,7 +55,10 @@ void bl_model_free(bl_model *m) {
   m->irregularity.file_n = 0;
 }
 
-double bl_model_rail_length(const bl_model *m) { return m->bridge.L + 2.0 * m->rail.L0; }
+double bl_model_deck_length(const bl_model *m) {
+  return m->deck.n >= 1 ? bl_deck_x0(&m->deck, m->deck.n) : m->bridge.L;
+}
+double bl_model_rail_length(const bl_model *m) { return bl_model_deck_length(m) + 2.0 * m->rail.L0; }
 double bl_model_bridge_rhoA(const bl_model *m) { return m->bridge.rhoA - m->rail.sleeper_mass; }
 double bl_model_rail_rhoA(const bl_model *m) { return m->rail.rhoA + m->rail.sleeper_mass; }
 

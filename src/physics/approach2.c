@@ -190,4 +190,4 @@ static void a2_destroy(bl_solver *s) {
 
 static const bl_structure *a2_structure(const bl_solver *s) { return &((const a2 *)s->impl)->st; }
 
-const bl_solver_ops bl_approach2_ops = {"approach2", a2_prepare, a2_run, a2_destroy, a2_structure, NULL, NULL};
+const bl_solver_ops bl_approach2_ops = {"approach2", a2_prepare, a2_run, a2_destroy, a2_structure, NULL, NULL, 0};

@@ -14,12 +14,29 @@
 #include "ballast/solver.h"
 
 /* ---- mesh and DOF numbering (fe_mesh.c) --------------------------------- */
+/* The deck the mesh carries: one span (the single-span model) or a chain
+ * of spans (issue 22).  cont[s]: the support between span s and s + 1 is
+ * continuous (one shared bridge node), else a deck joint (two nodes on the
+ * same rail node); clamped[0], clamped[1]: slope fixed at the first / last
+ * end; rigid: bridge w fixed at every support. */
+typedef struct fe_layout {
+  int ns;
+  double L[BL_SPANS_MAX];
+  int cont[BL_SPANS_MAX];
+  int clamped[2];
+  int rigid;
+} fe_layout;
+
 typedef struct fe_mesh {
   int nnode;        /* rail nodes */
   double *x;        /* node coordinates [m], nnode */
-  int ib0, ib1;     /* rail node indices at x = 0 and x = Lb */
+  int ns;           /* spans */
+  int ib0[BL_SPANS_MAX], ib1[BL_SPANS_MAX]; /* rail node indices at the start and end of each span */
+  int boff[BL_SPANS_MAX]; /* first bridge node of each span in dof_b */
+  int nbnode;       /* bridge nodes, sum over the spans of (elements + 1) */
   int *dof_r;       /* 2*nnode: global DOF of (w, theta) of each rail node, -1 if fixed */
-  int *dof_b;       /* 2*(ib1-ib0+1): global DOF of (w, theta) of each bridge node */
+  int *dof_b;       /* 2*nbnode: global DOF of (w, theta) of each bridge node (a continuous
+                       support's two nodes carry the same DOFs) */
   int ndof;         /* free DOFs */
   int kd;           /* half bandwidth of the interleaved numbering */
   int nrail;        /* free rail DOFs */
@@ -27,9 +44,15 @@ typedef struct fe_mesh {
 } fe_mesh;
 
 /* Rail nodes: uniform in each of [-L0,0], [0,Lb], [Lb,Lb+L0] with element
- * length <= h.  rigid: bridge w fixed at both ends. */
+ * length <= h.  rigid: bridge w fixed at both ends.  One span. */
 int fe_mesh_build(double L0, double Lb, double h, int rigid, fe_mesh *me, bl_error *err);
+/* The same for a layout: uniform in [-L0,0], in each span, in [Ltot,Ltot+L0]. */
+int fe_mesh_build_layout(double L0, const fe_layout *lay, double h, fe_mesh *me, bl_error *err);
 void fe_mesh_free(fe_mesh *me);
+/* Span of rail element e, -1 for an element off the deck. */
+int fe_mesh_span_of(const fe_mesh *me, int e);
+/* Bridge DOFs (w1, t1, w2, t2) of rail element e of span s. */
+const int *fe_mesh_bridge_dofs(const fe_mesh *me, int s, int e);
 /* Rail element containing x (clamped to the mesh) and local coordinate. */
 int fe_mesh_find(const fe_mesh *me, double x, double *xi);
 

@@ -33,44 +33,77 @@ static void add_cross(fe_band *B, const int di[4], const int dj[4], const double
       if (di[a] >= 0 && dj[b] >= 0) fe_band_add(B, di[a], dj[b], s * m[4 * a + b]);
 }
 
-/* First Nb modes of the bridge alone (beam, end masses, soil springs; no
- * ballast, no dashpots): the modes on which zeta acts, as in the modal
- * solvers, which damp each bridge(-soil) mode by 2 zeta omega_m M_m. */
-static int zeta_modes(const bl_model *m, fe_struct *st, double k_b, double m_end, bl_error *err) {
-  const fe_mesh *me = &st->mesh;
-  const int nbn = me->ib1 - me->ib0 + 1;
-  int *loc = malloc(sizeof(int) * (size_t)me->ndof);
-  if (!loc) return bl_error_set(err, BL_ENOMEM, "FE zeta modes: out of memory");
-  for (int i = 0; i < me->ndof; i++) loc[i] = -1;
-  int nb = 0;
-  for (int j = 0; j < 2 * nbn; j++)
-    if (me->dof_b[j] >= 0) loc[me->dof_b[j]] = nb++;
-  int nz = m->solver.Nb < nb ? m->solver.Nb : nb;
-  double *A = calloc((size_t)nb * nb, sizeof(double)), *B = calloc((size_t)nb * nb, sizeof(double));
-  double *Z = malloc(sizeof(double) * (size_t)nb * nz), *w = malloc(sizeof(double) * (size_t)nb);
-  lapack_int *ifail = malloc(sizeof(lapack_int) * (size_t)nb);
-  st->U = calloc((size_t)me->ndof * nz, sizeof(double));
-  st->dz = malloc(sizeof(double) * (size_t)nz);
-  st->omega_z = malloc(sizeof(double) * (size_t)nz);
-  int rc = BL_OK;
-  if (!A || !B || !Z || !w || !ifail || !st->U || !st->dz || !st->omega_z) {
-    rc = bl_error_set(err, BL_ENOMEM, "FE zeta modes: out of memory for %d bridge DOFs", nb);
-    goto out;
+/* The span properties the FE uses: bridge.* for the single span, the
+ * layout's spans for a chain (rhoA less rail.sleeper_mass, which moves to
+ * the rail, as for the single span). */
+static void span_props(const bl_model *m, int s, double *EI, double *rhoA, double *zeta) {
+  if (m->deck.n == 0) {
+    *EI = m->bridge.EI, *rhoA = bl_model_bridge_rhoA(m), *zeta = m->bridge.zeta;
+    return;
   }
-  const double rhoAb = bl_model_bridge_rhoA(m);
-  for (int e = me->ib0; e < me->ib1; e++) {
+  *EI = m->deck.span[s].EI, *rhoA = m->deck.span[s].rhoA - m->rail.sleeper_mass, *zeta = m->deck.span[s].zeta;
+}
+
+/* One pass over the elements of span s on the local numbering loc (nb
+ * bridge DOFs): with A, B, adds EI int N''^T N'' and rhoA int N^T N (column-
+ * major nb x nb); with phi, returns phi^T M_s phi (the span's share of the
+ * modal mass). */
+static double span_pass(const fe_mesh *me, int s, const int *loc, int nb, double EI, double rhoA, double *A,
+                        double *B, const double *phi) {
+  double quad = 0.0;
+  for (int e = me->ib0[s]; e < me->ib1[s]; e++) {
     double m0[16], m1[16], m2[16];
     fe_elem_integrals(me->x[e + 1] - me->x[e], m0, m1, m2);
-    const int *db = me->dof_b + 2 * (e - me->ib0);
+    const int *db = fe_mesh_bridge_dofs(me, s, e);
     for (int a = 0; a < 4; a++)
       for (int b = 0; b < 4; b++) {
         if (db[a] < 0 || db[b] < 0) continue;
         const int i = loc[db[a]], j = loc[db[b]];
-        A[(size_t)j * nb + i] += m->bridge.EI * m2[4 * a + b];
-        B[(size_t)j * nb + i] += rhoAb * m0[4 * a + b];
+        if (A) {
+          A[(size_t)j * nb + i] += EI * m2[4 * a + b];
+          B[(size_t)j * nb + i] += rhoA * m0[4 * a + b];
+        }
+        if (phi) quad += rhoA * m0[4 * a + b] * phi[i] * phi[j];
       }
   }
+  return quad;
+}
+
+/* First Nb modes of the bridge alone (beam, end masses, soil springs; no
+ * ballast, no dashpots) of the spans s0..s1 (one group of spans joined by
+ * continuous supports: without the track the groups do not interact), the
+ * modes on which zeta acts, as in the modal solvers, which damp each
+ * bridge(-soil) mode by 2 zeta omega_m M_m.  The columns go to U from
+ * column k0 on; *nzg of them.  A group of several spans damps each mode by
+ * the spans' zeta weighted by the mode's kinetic energy in each span
+ * (share/doc/model.md "Multi-span decks"). */
+static int zeta_modes(const bl_model *m, fe_struct *st, int s0, int s1, int k0, int nzmax, double k_b,
+                      double m_end, int *nzg, bl_error *err) {
+  const fe_mesh *me = &st->mesh;
+  *nzg = 0;
+  int *loc = malloc(sizeof(int) * (size_t)me->ndof);
+  if (!loc) return bl_error_set(err, BL_ENOMEM, "FE zeta modes: out of memory");
+  for (int i = 0; i < me->ndof; i++) loc[i] = -1;
+  int nb = 0;
+  for (int j = 2 * me->boff[s0]; j < 2 * (me->boff[s1] + me->ib1[s1] - me->ib0[s1] + 1); j++)
+    if (me->dof_b[j] >= 0 && loc[me->dof_b[j]] < 0) loc[me->dof_b[j]] = nb++;
+  int nz = m->solver.Nb < nb ? m->solver.Nb : nb;
+  if (nz > nzmax) nz = nzmax;
+  double *A = calloc((size_t)nb * nb, sizeof(double)), *B = calloc((size_t)nb * nb, sizeof(double));
+  double *Z = malloc(sizeof(double) * (size_t)nb * (nz > 0 ? nz : 1)), *w = malloc(sizeof(double) * (size_t)nb);
+  lapack_int *ifail = malloc(sizeof(lapack_int) * (size_t)nb);
+  int rc = BL_OK;
+  if (!A || !B || !Z || !w || !ifail) {
+    rc = bl_error_set(err, BL_ENOMEM, "FE zeta modes: out of memory for %d bridge DOFs", nb);
+    goto out;
+  }
+  for (int s = s0; s <= s1; s++) {
+    double EI, rhoAb, zs;
+    span_props(m, s, &EI, &rhoAb, &zs);
+    span_pass(me, s, loc, nb, EI, rhoAb, A, B, NULL);
+  }
   if (m->bridge.supports == BL_SUPPORT_SOIL) {
+    const int nbn = me->nbnode;
     const int ends[2] = {loc[me->dof_b[0]], loc[me->dof_b[2 * (nbn - 1)]]};
     for (int k = 0; k < 2; k++) {
       A[(size_t)ends[k] * nb + ends[k]] += k_b;
@@ -81,8 +114,9 @@ static int zeta_modes(const bl_model *m, fe_struct *st, double k_b, double m_end
   if (!Bc) { rc = bl_error_set(err, BL_ENOMEM, "FE zeta modes: out of memory"); goto out; }
   memcpy(Bc, B, sizeof(double) * (size_t)nb * nb);
   lapack_int found = 0;
-  lapack_int info = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'L', nb, A, nb, Bc, nb, 0.0, 0.0, 1, nz,
-                                   0.0, &found, w, Z, nb, ifail);
+  lapack_int info = nz > 0 ? LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'L', nb, A, nb, Bc, nb, 0.0, 0.0, 1, nz,
+                                            0.0, &found, w, Z, nb, ifail)
+                           : 0;
   free(Bc);
   if (info != 0 || found != nz) {
     rc = bl_error_set(err, BL_ENUM, "FE: eigen-analysis of the bridge alone failed (LAPACK info %d)", (int)info);
@@ -90,7 +124,7 @@ static int zeta_modes(const bl_model *m, fe_struct *st, double k_b, double m_end
   }
   for (int k = 0; k < nz; k++) {
     const double *phi = Z + (size_t)k * nb;
-    double *u = st->U + (size_t)k * me->ndof;
+    double *u = st->U + (size_t)(k0 + k) * me->ndof;
     double mk = 0.0;
     for (int i = 0; i < me->ndof; i++) {
       if (loc[i] < 0) continue;
@@ -99,19 +133,93 @@ static int zeta_modes(const bl_model *m, fe_struct *st, double k_b, double m_end
       u[i] = s;
       mk += s * phi[loc[i]];
     }
-    st->omega_z[k] = sqrt(w[k] > 0 ? w[k] : 0.0);
-    st->dz[k] = 2.0 * m->bridge.zeta * st->omega_z[k] / mk;
+    double zeta;
+    if (s0 == s1) {
+      double EI, rhoAb;
+      span_props(m, s0, &EI, &rhoAb, &zeta);
+    } else {
+      /* kinetic-energy share of each span: sum_s zeta_s phi^T M_s phi / phi^T M phi */
+      double num = 0.0, den = 0.0;
+      for (int s = s0; s <= s1; s++) {
+        double EI, rhoAb, zs;
+        span_props(m, s, &EI, &rhoAb, &zs);
+        const double es = span_pass(me, s, loc, nb, EI, rhoAb, NULL, NULL, phi);
+        num += zs * es;
+        den += es;
+      }
+      zeta = den > 0 ? num / den : 0.0;
+    }
+    st->omega_z[k0 + k] = sqrt(w[k] > 0 ? w[k] : 0.0);
+    st->dz[k0 + k] = 2.0 * zeta * st->omega_z[k0 + k] / mk;
   }
-  st->nz = nz;
+  *nzg = nz;
 out:
   free(loc); free(A); free(B); free(Z); free(w); free(ifail);
   return rc;
 }
 
+/* Structural damping of every group of spans with zeta > 0 (the single
+ * span: one group). */
+static int zeta_all(const bl_model *m, fe_struct *st, double k_b, double m_end, bl_error *err) {
+  const fe_mesh *me = &st->mesh;
+  const int nzmax = 64; /* the Woodbury capacitance of fe_solver.c */
+  st->U = calloc((size_t)me->ndof * nzmax, sizeof(double));
+  st->dz = malloc(sizeof(double) * (size_t)nzmax);
+  st->omega_z = malloc(sizeof(double) * (size_t)nzmax);
+  if (!st->U || !st->dz || !st->omega_z) return bl_error_set(err, BL_ENOMEM, "FE zeta modes: out of memory");
+  int nz = 0;
+  for (int s0 = 0; s0 < me->ns;) {
+    int s1 = s0;
+    while (s1 + 1 < me->ns && m->deck.joint[s1] == BL_JOINT_CONTINUOUS) s1++;
+    double zmax = 0.0;
+    for (int s = s0; s <= s1; s++) {
+      double EI, rhoAb, zs;
+      span_props(m, s, &EI, &rhoAb, &zs);
+      zmax = fmax(zmax, zs);
+    }
+    if (zmax > 0) {
+      if (nz + m->solver.Nb > nzmax)
+        return bl_error_set(err, BL_EINVAL,
+                            "solver.Nb = %d with bridge.spans = %d: the FE reference damps at most %d bridge modes "
+                            "in all (solver.Nb per group of spans); use a smaller solver.Nb",
+                            m->solver.Nb, m->deck.n, nzmax);
+      int ng = 0, rc = zeta_modes(m, st, s0, s1, nz, nzmax - nz, k_b, m_end, &ng, err);
+      if (rc) return rc;
+      nz += ng;
+    }
+    s0 = s1 + 1;
+  }
+  st->nz = nz;
+  return BL_OK;
+}
+
+static void layout_of(const bl_model *m, fe_layout *lay) {
+  memset(lay, 0, sizeof *lay);
+  lay->rigid = m->bridge.supports == BL_SUPPORT_RIGID;
+  if (m->deck.n == 0) {
+    lay->ns = 1;
+    lay->L[0] = m->bridge.L;
+    return;
+  }
+  lay->ns = m->deck.n;
+  for (int s = 0; s < m->deck.n; s++) {
+    lay->L[s] = m->deck.span[s].L;
+    lay->cont[s] = s + 1 < m->deck.n && m->deck.joint[s] == BL_JOINT_CONTINUOUS;
+  }
+  lay->clamped[0] = m->deck.end[0] == BL_END_CLAMPED;
+  lay->clamped[1] = m->deck.end[1] == BL_END_CLAMPED;
+}
+
 int fe_struct_build(const bl_model *m, double h, fe_struct *st, bl_error *err) {
   memset(st, 0, sizeof *st);
-  const int rigid = m->bridge.supports == BL_SUPPORT_RIGID;
-  int rc = fe_mesh_build(m->rail.L0, m->bridge.L, h, rigid, &st->mesh, err);
+  fe_layout lay;
+  layout_of(m, &lay);
+  const int rigid = lay.rigid;
+  if (!rigid && lay.ns > 1)
+    return bl_error_set(err, BL_EINVAL,
+                        "bridge.supports = \"soil\" with bridge.spans: the FE reference of a chain has rigid supports "
+                        "only; allowed: bridge.supports = \"rigid\"");
+  int rc = fe_mesh_build_layout(m->rail.L0, &lay, h, &st->mesh, err);
   if (rc) return rc;
   const fe_mesh *me = &st->mesh;
   if (fe_band_init(&st->M, me->ndof, me->kd) || fe_band_init(&st->C, me->ndof, me->kd) ||
@@ -124,7 +232,7 @@ int fe_struct_build(const bl_model *m, double h, fe_struct *st, bl_error *err) {
     fe_struct_free(st);
     return rc;
   }
-  const double rhoAr = bl_model_rail_rhoA(m), rhoAb = bl_model_bridge_rhoA(m);
+  const double rhoAr = bl_model_rail_rhoA(m);
   const double kz = m->ballast.kz, cz = m->ballast.cz, kx = m->ballast.kx, cx = m->ballast.cx;
   const double rb = m->ballast.rb, rr = m->ballast.rr;
   for (int e = 0; e + 1 < me->nnode; e++) {
@@ -138,10 +246,15 @@ int fe_struct_build(const bl_model *m, double h, fe_struct *st, bl_error *err) {
     add_sym(&st->K, dr, m1, kx * rr * rr);
     add_sym(&st->C, dr, m0, cz);
     add_sym(&st->C, dr, m1, cx * rr * rr);
-    if (e >= me->ib0 && e < me->ib1) {
-      const int *db = me->dof_b + 2 * (e - me->ib0);
+    const int s = fe_mesh_span_of(me, e);
+    if (s >= 0) {
+      /* a deck element: each span its own EI, rhoA; at a joint the two deck
+       * ends couple to the same rail node through the lever arms */
+      double EIb, rhoAb, zs;
+      span_props(m, s, &EIb, &rhoAb, &zs);
+      const int *db = fe_mesh_bridge_dofs(me, s, e);
       add_sym(&st->M, db, m0, rhoAb);
-      add_sym(&st->K, db, m2, m->bridge.EI);
+      add_sym(&st->K, db, m2, EIb);
       add_sym(&st->K, db, m0, kz);
       add_sym(&st->K, db, m1, kx * rb * rb);
       add_sym(&st->C, db, m0, cz + m->ballast.cob);
@@ -153,7 +266,7 @@ int fe_struct_build(const bl_model *m, double h, fe_struct *st, bl_error *err) {
     }
   }
   if (!rigid) {
-    const int nbn = me->ib1 - me->ib0 + 1;
+    const int nbn = me->nbnode;
     const int ends[2] = {me->dof_b[0], me->dof_b[2 * (nbn - 1)]};
     for (int k = 0; k < 2; k++) {
       fe_band_add(&st->M, ends[k], ends[k], m_end);
@@ -161,7 +274,9 @@ int fe_struct_build(const bl_model *m, double h, fe_struct *st, bl_error *err) {
       fe_band_add(&st->C, ends[k], ends[k], c_b);
     }
   }
-  if (m->bridge.zeta > 0 && (rc = zeta_modes(m, st, k_b, m_end, err))) {
+  int any_zeta = m->deck.n == 0 ? m->bridge.zeta > 0 : 0;
+  for (int s = 0; s < m->deck.n; s++) any_zeta |= m->deck.span[s].zeta > 0;
+  if (any_zeta && (rc = zeta_all(m, st, k_b, m_end, err))) {
     fe_struct_free(st);
     return rc;
   }

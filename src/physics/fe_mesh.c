@@ -1,6 +1,10 @@
 /* fe_mesh.c - FE reference: nodes, DOF numbering and Hermite shape functions.
- * Rail and bridge share their x-nodes on 0..Lb, so the DOFs are interleaved
- * by x ([wr, tr, wb, tb] at a bridge node) and the band stays narrow (kd = 7). */
+ * Rail and bridge share their x-nodes on the deck, so the DOFs are
+ * interleaved by x ([wr, tr, wb, tb] at a bridge node; at a deck joint the
+ * rail node carries the end node of the left deck and the start node of the
+ * right one) and the band stays narrow (kd = 7 for one span).  A chain of
+ * spans (issue 22) gives each span its own bridge nodes; a continuous
+ * support is one bridge node shared by the two spans. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,12 +19,38 @@ static long segment_count(double len, double h) {
 }
 
 int fe_mesh_build(double L0, double Lb, double h, int rigid, fe_mesh *me, bl_error *err) {
+  fe_layout lay;
+  memset(&lay, 0, sizeof lay);
+  lay.ns = 1;
+  lay.L[0] = Lb;
+  lay.rigid = rigid;
+  return fe_mesh_build_layout(L0, &lay, h, me, err);
+}
+
+/* Span of rail element e (ib0[s] <= e < ib1[s]), -1 on the embankments. */
+int fe_mesh_span_of(const fe_mesh *me, int e) {
+  if (e < me->ib0[0] || e >= me->ib1[me->ns - 1]) return -1;
+  int s = 0;
+  while (e >= me->ib1[s]) s++;
+  return s;
+}
+
+int fe_mesh_build_layout(double L0, const fe_layout *lay, double h, fe_mesh *me, bl_error *err) {
   memset(me, 0, sizeof *me);
-  if (!(h > 0) || !(Lb > 0) || !(L0 > 0))
+  const int ns = lay->ns;
+  double Lb = 0.0;
+  for (int s = 0; s < ns; s++) Lb += lay->L[s];
+  int ok = ns >= 1 && ns <= BL_SPANS_MAX;
+  for (int s = 0; ok && s < ns; s++) ok = lay->L[s] > 0;
+  if (!(h > 0) || !ok || !(L0 > 0))
     return bl_error_set(err, BL_EINVAL, "solver.fe_h = %g m with bridge.L = %g m, rail.L0 = %g m: all must be > 0",
                         h, Lb, L0);
-  const long n0 = segment_count(L0, h), nb = segment_count(Lb, h);
-  const long nn = n0 < 0 || nb < 0 ? -1 : 2L * n0 + nb + 1;
+  const long n0 = segment_count(L0, h);
+  long nn = n0 < 0 ? -1 : 2L * n0 + 1, nsg[BL_SPANS_MAX];
+  for (int s = 0; s < ns; s++) {
+    nsg[s] = segment_count(lay->L[s], h);
+    nn = nsg[s] < 0 || nn < 0 ? -1 : nn + nsg[s];
+  }
   if (nn < 0)
     return bl_error_set(err, BL_EINVAL,
                         "solver.fe_h = %g m gives more than 2e6 elements on bridge.L = %g m or rail.L0 = %g m; use a "
@@ -28,9 +58,16 @@ int fe_mesh_build(double L0, double Lb, double h, int rigid, fe_mesh *me, bl_err
   if (nn > 2000000)
     return bl_error_set(err, BL_EINVAL, "solver.fe_h = %g m gives %ld nodes; use a larger element length", h, nn);
   me->nnode = (int)nn;
-  me->ib0 = n0;
-  me->ib1 = n0 + nb;
-  const int nbn = nb + 1;
+  me->ns = ns;
+  int nbn = 0;
+  for (int s = 0, i = (int)n0; s < ns; s++) {
+    me->ib0[s] = i;
+    i += (int)nsg[s];
+    me->ib1[s] = i;
+    me->boff[s] = nbn;
+    nbn += (int)nsg[s] + 1;
+  }
+  me->nbnode = nbn;
   me->x = malloc(sizeof(double) * (size_t)nn);
   me->dof_r = malloc(sizeof(int) * 2 * (size_t)nn);
   me->dof_b = malloc(sizeof(int) * 2 * (size_t)nbn);
@@ -39,20 +76,36 @@ int fe_mesh_build(double L0, double Lb, double h, int rigid, fe_mesh *me, bl_err
     return bl_error_set(err, BL_ENOMEM, "FE mesh: out of memory for %ld nodes", nn);
   }
   for (int i = 0; i <= n0; i++) me->x[i] = -L0 + L0 * i / n0;
-  for (int i = 1; i <= nb; i++) me->x[n0 + i] = Lb * i / nb;
-  for (int i = 1; i <= n0; i++) me->x[n0 + nb + i] = Lb + L0 * i / n0;
-  me->x[n0] = 0.0;
-  me->x[n0 + nb] = Lb;
+  double x0 = 0.0;
+  for (int s = 0; s < ns; s++) {
+    const int nb = (int)nsg[s];
+    for (int i = 1; i <= nb; i++) me->x[me->ib0[s] + i] = x0 + lay->L[s] * i / nb;
+    me->x[me->ib0[s]] = x0;
+    x0 += lay->L[s];
+    me->x[me->ib1[s]] = x0;
+  }
+  const int ie = me->ib1[ns - 1];
+  for (int i = 1; i <= n0; i++) me->x[ie + i] = x0 + L0 * i / n0;
+  me->x[ie] = x0;
   int d = 0;
   for (int i = 0; i < me->nnode; i++) {
     /* hinged rail ends A and D (eq. 10): w = 0, the moment vanishes naturally */
     me->dof_r[2 * i] = (i == 0 || i == me->nnode - 1) ? -1 : d++;
     me->dof_r[2 * i + 1] = d++;
-    if (i >= me->ib0 && i <= me->ib1) {
-      const int j = i - me->ib0;
-      const int end = (i == me->ib0 || i == me->ib1);
-      me->dof_b[2 * j] = (rigid && end) ? -1 : d++;
-      me->dof_b[2 * j + 1] = d++;
+    for (int s = 0; s < ns; s++) {
+      if (i < me->ib0[s] || i > me->ib1[s]) continue;
+      const int j = i - me->ib0[s], *db_prev = me->dof_b + 2 * (me->boff[s] - 1);
+      int *db = me->dof_b + 2 * (me->boff[s] + j);
+      if (j == 0 && s > 0 && lay->cont[s - 1]) {
+        /* continuous support: the node of span s - 1 (slope continuous) */
+        db[0] = db_prev[0];
+        db[1] = db_prev[1];
+        continue;
+      }
+      const int end = (i == me->ib0[s] || i == me->ib1[s]);
+      const int clamp = (s == 0 && j == 0 && lay->clamped[0]) || (s == ns - 1 && i == me->ib1[s] && lay->clamped[1]);
+      db[0] = (lay->rigid && end) ? -1 : d++;
+      db[1] = clamp ? -1 : d++;
     }
   }
   me->ndof = d;
@@ -70,11 +123,12 @@ int fe_mesh_build(double L0, double Lb, double h, int rigid, fe_mesh *me, bl_err
   int kd = 0;
   for (int e = 0; e + 1 < me->nnode; e++) {
     int lo = 1 << 30, hi = -1;
+    const int s = fe_mesh_span_of(me, e);
     for (int a = 0; a < 4; a++) {
       int g = me->dof_r[2 * e + a];
       if (g >= 0) { lo = g < lo ? g : lo; hi = g > hi ? g : hi; }
-      if (e >= me->ib0 && e < me->ib1) {
-        g = me->dof_b[2 * (e - me->ib0) + a];
+      if (s >= 0) {
+        g = me->dof_b[2 * (me->boff[s] + e - me->ib0[s]) + a];
         if (g >= 0) { lo = g < lo ? g : lo; hi = g > hi ? g : hi; }
       }
     }
@@ -82,6 +136,11 @@ int fe_mesh_build(double L0, double Lb, double h, int rigid, fe_mesh *me, bl_err
   }
   me->kd = kd;
   return BL_OK;
+}
+
+/* Bridge DOFs (w1, t1, w2, t2) of rail element e of span s. */
+const int *fe_mesh_bridge_dofs(const fe_mesh *me, int s, int e) {
+  return me->dof_b + 2 * (me->boff[s] + e - me->ib0[s]);
 }
 
 void fe_mesh_free(fe_mesh *me) {

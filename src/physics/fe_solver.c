@@ -203,17 +203,29 @@ static double dot4(const double *N, const int *dof, const double *q) {
   return s;
 }
 
+/* Midspan static deflection per unit load of the most flexible span,
+ * L^3 / (48 EI), for the growth guard. */
+static double span_flexibility(const bl_model *m) {
+  if (m->deck.n == 0) return pow(m->bridge.L, 3) / (48.0 * m->bridge.EI);
+  double f = 0.0;
+  for (int s = 0; s < m->deck.n; s++) f = fmax(f, pow(m->deck.span[s].L, 3) / (48.0 * m->deck.span[s].EI));
+  return f;
+}
+
 /* Output points: bridge element, shape functions. */
 typedef struct point_geo { int dof[4]; double N[4]; } point_geo;
 
 static void point_at(const fe_mesh *me, double x, point_geo *pg) {
   double xi;
   int e = fe_mesh_find(me, x, &xi);
-  if (e < me->ib0) { e = me->ib0; xi = 0.0; }
-  if (e >= me->ib1) { e = me->ib1 - 1; xi = 1.0; }
+  const int last = me->ib1[me->ns - 1];
+  if (e < me->ib0[0]) { e = me->ib0[0]; xi = 0.0; }
+  if (e >= last) { e = last - 1; xi = 1.0; }
+  /* a point on a deck joint is on the span to its right (w = 0 there) */
+  const int *db = fe_mesh_bridge_dofs(me, fe_mesh_span_of(me, e), e);
   fe_hermite(xi, me->x[e + 1] - me->x[e], pg->N, NULL, NULL);
   for (int a = 0; a < 4; a++) {
-    pg->dof[a] = me->dof_b[2 * (e - me->ib0) + a];
+    pg->dof[a] = db[a];
     if (pg->dof[a] < 0) pg->N[a] = 0.0;
   }
 }
@@ -283,10 +295,10 @@ int bl_fe_run_ctl(const bl_solver *s, double v, const bl_run_opts *opt, const bl
   double W = 0.0;
   /* growth guard (as the engine's): no bridge deflection can exceed 100 times
    * that of all the train's static loads at midspan of the simply supported
-   * beam, w = sum P L^3 / (48 EI) */
+   * beam, w = sum P L^3 / (48 EI) (a chain: its most flexible span) */
   double wref = 0.0;
   for (int k = 0; k < nax; k++) wref += fabs(s->axles.load_N[k]);
-  wref *= pow(s->model.bridge.L, 3) / (48.0 * s->model.bridge.EI);
+  wref *= span_flexibility(&s->model);
 
   int rs = 0;
   if (rec && rec->begin && (rs = rec->begin(rec->ctx, np, xp, nax, dt, nsteps + 1))) {
@@ -507,8 +519,8 @@ int bl_fe_run_ctl(const bl_solver *s, double v, const bl_run_opts *opt, const bl
       if (fabs(wout[i]) > wmax) wmax = fabs(wout[i]);
     }
     if (!bad && (step & 15) == 0)
-      for (int i = me->ib0; i <= me->ib1; i++) {
-        const int d = me->dof_b[2 * (i - me->ib0)];
+      for (int i = 0; i < me->nbnode; i++) {
+        const int d = me->dof_b[2 * i];
         if (d >= 0 && fabs(q[d]) > wmax) wmax = fabs(q[d]);
       }
     if (!bad && wref > 0 && wmax > 100 * wref) {
@@ -638,4 +650,4 @@ static int fe_speed_error(const bl_solver *s, double v, bl_error *err) {
                       v, p->dt, v * p->dt, h, vmax, 0.125 * h / v);
 }
 
-const bl_solver_ops bl_fe_ops = {"fe", fe_prepare, fe_run, fe_destroy, NULL, fe_max_speed, fe_speed_error};
+const bl_solver_ops bl_fe_ops = {"fe", fe_prepare, fe_run, fe_destroy, NULL, fe_max_speed, fe_speed_error, 1};

@@ -56,14 +56,15 @@ static int solver_new(const bl_model *m, bl_approach a, int need_train, bl_solve
   *out = NULL;
   const bl_solver_ops *ops = ops_for(a);
   if (!ops) return bl_error_set(err, BL_EINVAL, "solver.approach = %d is not a known solver", (int)a);
-  if (bl_model_is_chain(m)) {
+  if (bl_model_is_chain(m) && !ops->takes_chain) {
     char lay[256];
     bl_deck_describe(&m->deck, lay, sizeof lay);
     return bl_error_set(err, BL_EINVAL,
                         "bridge.spans = %d spans (%s): the %s solver (and `ballast modes`) takes one span only so "
-                        "far; the track coupling of a chain in Approach 1, Approach 2, the FE reference and the "
-                        "bridge-only time integration is not implemented (issue 22). A chain has its modes in "
-                        "`ballast info` and the moving-load model; allowed here: a model without bridge.spans",
+                        "far; the track coupling of a chain in Approach 1, Approach 2 and the bridge-only time "
+                        "integration is not implemented (issue 22). A chain runs in the FE reference "
+                        "(solver.approach = \"fe\") and has its modes in `ballast info` and the moving-load model; "
+                        "allowed here: a model without bridge.spans, or the FE reference",
                         m->deck.n, lay, ops->name);
   }
   if (need_train) {
@@ -102,9 +103,9 @@ int bl_solver_run(const bl_solver *s, double v, const bl_run_opts *opt, const bl
   if (!(isfinite(v) && v > 0 && v <= 500))
     return bl_error_set(err, BL_EINVAL, "speed %g m/s is out of range: expected (0, 500] m/s", v);
   for (int i = 0; i < opt->npoints; i++)
-    if (!(opt->x[i] >= 0 && opt->x[i] <= s->model.bridge.L))
+    if (!(opt->x[i] >= 0 && opt->x[i] <= bl_model_deck_length(&s->model)))
       return bl_error_set(err, BL_EINVAL, "output point x = %g m is outside the bridge [0, %g] m", opt->x[i],
-                          s->model.bridge.L);
+                          bl_model_deck_length(&s->model));
   if (s->axles.n <= 0) return bl_error_set(err, BL_EINVAL, "the model has no train (train.name = \"%s\")", s->model.train.name);
   if (v > bl_solver_max_speed(s)) return s->ops->speed_error(s, v, err);
   bl_run_info tmp;
@@ -181,7 +182,7 @@ int bl_run_steps(double t_end, double dt, long *nsteps, bl_error *err) {
 }
 
 void bl_run_times(const bl_solver *s, double v, double t_after, bl_run_info *info) {
-  double L0 = s->model.rail.L0, Lb = s->model.bridge.L;
+  double L0 = s->model.rail.L0, Lb = bl_model_deck_length(&s->model);
   double dl = s->axles.n > 0 ? s->axles.d_m[s->axles.n - 1] : 0;
   info->tB = L0 / v;
   info->tC = (L0 + Lb + dl) / v;

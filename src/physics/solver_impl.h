@@ -25,6 +25,8 @@ typedef struct bl_solver_ops {
   double (*max_speed)(const struct bl_solver *s);
   /* The error for a speed above max_speed (names the limit and the remedy). */
   int (*speed_error)(const struct bl_solver *s, double v, bl_error *err);
+  /* 1: the solver takes a deck layout (bridge.spans, issue 22); 0: refused. */
+  int takes_chain;
 } bl_solver_ops;
 
 struct bl_solver {

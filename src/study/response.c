@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
+#include "ballast/chain.h"
 #include "ballast/check.h"
 #include "ballast/response.h"
 #include "ballast/spectrum.h"
@@ -26,6 +27,18 @@ int bl_response_cutoff_find(const bl_model *m, double requested_Hz, double *cuto
   *cutoff_Hz = 0;
   if (requested_Hz > 0) return *cutoff_Hz = requested_Hz, 0;
   if (m->solver.accel_cutoff > 0) return *cutoff_Hz = m->solver.accel_cutoff, 0;
+  if (bl_model_is_chain(m)) {
+    /* a chain: its own first and third frequencies (as `ballast info`,
+     * share/doc/model.md "Multi-span decks"), rhoA less the sleeper mass */
+    bl_deck d = m->deck;
+    for (int s = 0; s < d.n; s++) d.span[s].rhoA -= m->rail.sleeper_mass;
+    bl_chain_modes *cm = NULL;
+    int rc = bl_chain_modes_new(&d, 3, 0, &cm, err);
+    if (rc) return rc;
+    *cutoff_Hz = bl_accel_cutoff_en1991(cm->f_Hz[0], cm->f_Hz[cm->n > 2 ? 2 : cm->n - 1]);
+    bl_chain_modes_free(cm);
+    return 0;
+  }
   bl_bridge_modes *bm = NULL;
   int rc = bl_bridge_modes_new(m, 8, &bm, err);
   if (rc) return rc;

@@ -69,7 +69,7 @@ int bl_spectrum_run(const bl_solver *s, const double *speeds, int n, const bl_sp
     return rc0;
   }
   snprintf(out->solver, sizeof out->solver, "%s", bl_solver_name(s));
-  double L = m->bridge.L;
+  double L = bl_model_deck_length(m); /* a chain: the points cover every span */
   for (int i = 0; i < np; i++) x[i] = i * L / (np - 1);
   x[np] = 0, x[np + 1] = L;
   for (int i = 0; i < n; i++) out->rows[i].v = speeds[i];

@@ -1,0 +1,19 @@
+/* fe_fixtures.h - the vehicle shared by the FE reference's tests
+ * (test_fe.c, test_fe_chain.c).  Include after cmocka.h. */
+#ifndef BALLAST_TEST_FE_FIXTURES_H
+#define BALLAST_TEST_FE_FIXTURES_H
+
+#include "ballast/model.h"
+
+/* The 2-DOF car of Table 2 as the model's train. */
+static inline void car_msd2(bl_model *m) {
+  bl_error err;
+  bl_train_free(&m->train.cars);
+  assert_int_equal(bl_train_init(&m->train.cars, "msd2", 1, &err), 0);
+  bl_car *c = &m->train.cars.cars[0];
+  c->kind = BL_CAR_2DOF; /* Table 2 */
+  c->ms = 15125; c->ma = 1800; c->ka = 1.764e6; c->ca = 4.8e4;
+  assert_int_equal(bl_train_finish(&m->train.cars, &err), 0);
+}
+
+#endif

@@ -33,11 +33,14 @@ endforeach()
 # rest under ASan/UBSan too (ctest -LE release_only), which keeps the suite
 # under 15 minutes on 2 cores.  Their code paths run under the sanitizers in
 # the shorter tests (golden_test, test_fault, test_bridge_fe, check_test, ...;
-# the FE on a chain of test_fe_chain in chain_cli_test).
+# the FE and Approach 2 on a chain of test_fe_chain and chain_solvers_test in
+# chain_cli_test).
 set(BALLAST_SLOW_TESTS test_fe verify_test lua_fig10_test cli_smoke_test test_trends tui_test install_test
-                       test_moving_loads spectrum_reference_test fe_presets_test test_check_refine test_fe_chain)
+                       test_moving_loads spectrum_reference_test fe_presets_test test_check_refine test_fe_chain
+                       chain_solvers_test)
 set(BALLAST_RELEASE_ONLY_TESTS test_fe verify_test lua_fig10_test test_trends install_test test_moving_loads
-                               spectrum_reference_test fe_presets_test test_check_refine test_fe_chain)
+                               spectrum_reference_test fe_presets_test test_check_refine test_fe_chain
+                               chain_solvers_test)
 foreach(t ${BALLAST_SLOW_TESTS})
   if(TEST ${t})
     set(labels slow)

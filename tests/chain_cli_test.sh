@@ -23,12 +23,16 @@ refuse() {
 }
 
 C=three-span-chain
-for a in 1 2 bridge; do refuse spectrum $C --approach $a --speeds 60:70:10 --csv "$tmp/s.csv"; done
+for a in 1 bridge; do refuse spectrum $C --approach $a --speeds 60:70:10 --csv "$tmp/s.csv"; done
 [ -e "$tmp/s.csv" ] && fail "a refused spectrum left s.csv"
 # the FE reference takes the chain (the track over all decks; moving loads: no step limit)
 "$ballast" spectrum $C --approach fe --speeds 60:70:10 --set train.vehicle=loads --set solver.fe_h=0.245 \
   --csv "$tmp/fe.csv" >/dev/null 2>"$tmp/err" || fail "FE spectrum of the chain: exit $? ($(head -c 300 "$tmp/err"))"
 [ "$(grep -c '^[67]0' "$tmp/fe.csv")" -eq 2 ] || fail "FE spectrum of the chain: not two rows: $(head -c 300 "$tmp/fe.csv")"
+# and Approach 2 (the chain's modes with the track; chain_solvers_test compares it with the FE)
+"$ballast" spectrum $C --approach 2 --speeds 60:70:10 --csv "$tmp/a2.csv" >/dev/null 2>"$tmp/err" ||
+  fail "Approach 2 spectrum of the chain: exit $? ($(head -c 300 "$tmp/err"))"
+[ "$(grep -c '^[67]0' "$tmp/a2.csv")" -eq 2 ] || fail "Approach 2 spectrum of the chain: not two rows"
 refuse history $C --speed 60
 refuse modes $C
 refuse check $C --line-speed 300

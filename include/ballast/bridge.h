@@ -32,9 +32,16 @@ typedef struct bl_bridge_modes {
   double complex *Mgen;  /* generalized modal mass, eq. (21) [kg] */
   double complex *a, *b; /* normalising constants, eq. (23) */
   double *f_Hz, *zeta;   /* |s|/2pi and -Re(s)/|s| */
+  /* a chain of spans (issue 22, model->deck.n >= 1): the real modes are the
+   * chain's (chain.h, rigid supports, rhoA_s less rail.sleeper_mass),
+   * mass-normalised (mass = 1), x along the whole deck 0 .. L; zeta is the
+   * energy-weighted span zeta, s = omega (-zeta + i sqrt(1 - zeta^2)); the
+   * single-span shape data (lambda, A, B, sym, cA, ...) are zero.  Owned. */
+  struct bl_chain_modes *chain;
 } bl_bridge_modes;
 
-/* Compute n modes of the model's bridge (supports, soil, cob, zeta). */
+/* Compute n modes of the model's bridge (supports, soil, cob, zeta); a
+ * chain of spans: its n lowest modes (see chain above). */
 int bl_bridge_modes_new(const bl_model *m, int n, bl_bridge_modes **out, bl_error *err);
 void bl_bridge_modes_free(bl_bridge_modes *bm);
 /* Real mode m (0-based) and its first two derivatives at x in [0, L]. */

@@ -47,6 +47,9 @@ int bl_deck_check(const bl_deck *d, bl_error *err);
 /* Start of span i along the deck (x = 0 at the left end); i = n gives the
  * total length. */
 double bl_deck_x0(const bl_deck *d, int i);
+/* Span of deck position x (a support belongs to the span on its left,
+ * x <= 0 to span 0, beyond the end to the last span). */
+int bl_deck_span_at(const bl_deck *d, double x);
 /* Text of the layout ("17.5 m | 17.5 m | 17.5 m", "|" a joint, "-" a
  * continuous support), for messages. */
 void bl_deck_describe(const bl_deck *d, char *buf, size_t len);

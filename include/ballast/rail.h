@@ -35,6 +35,12 @@ typedef struct bl_rail_psi {
   double *val;           /* 2*(nel+1) * nmodes: (Psi, Psi') at each node, modes inner */
   double *ih;            /* 1 / element length (nel) */
   double e1, e2;         /* elements per metre on the approaches, on the bridge */
+  /* a chain of spans (issue 22): ns spans, uniform elements in each, nodes at
+   * every support; span s from xs[s] with its first element es[s] and ek[s]
+   * elements per metre (ns = 0: the single span, e2) */
+  int ns;
+  int es[BL_SPANS_MAX];
+  double xs[BL_SPANS_MAX + 1], ek[BL_SPANS_MAX];
 } bl_rail_psi;
 /* h_m: target element length (0: default 1 cm). */
 int bl_rail_psi_new(const bl_model *m, const bl_bridge_modes *bm, double h_m,

@@ -67,6 +67,13 @@ double bl_deck_x0(const bl_deck *d, int i) {
   return x;
 }
 
+int bl_deck_span_at(const bl_deck *d, double x) {
+  int s = 0;
+  double x1 = d->n >= 1 ? d->span[0].L : 0;
+  while (s + 1 < d->n && x > x1) x1 += d->span[++s].L;
+  return s;
+}
+
 void bl_deck_describe(const bl_deck *d, char *buf, size_t len) {
   size_t u = 0;
   if (len) buf[0] = '\0';

@@ -93,7 +93,9 @@ static int a2_contact(const bl_structure *st, int k, double x, double *g, double
  * depends only on the panel offset, so each T_i is a short correlation. */
 static int border_tabulate(const bl_model *m, const bl_modal_base *b, a2 *p, bl_error *err) {
   int nb = b->nb;
-  double beta = bl_rail_beta(m), pad = 18.0 / beta, Lb = m->bridge.L;
+  /* a chain: the whole deck; its supports are panel boundaries when they are
+   * multiples of hx (equal spans of a multiple of 10 cm, as the presets) */
+  double beta = bl_rail_beta(m), pad = 18.0 / beta, Lb = bl_model_deck_length(m);
   double hx = Lb / ceil(Lb / 0.1);
   double lo = fmax(-m->rail.L0, -pad), hi = fmin(Lb + m->rail.L0, Lb + pad);
   int ilo = (int)ceil(lo / hx - 1e-9), ihi = (int)floor(hi / hx + 1e-9), R = (int)ceil(10.0 / beta / hx);
@@ -161,7 +163,7 @@ static int a2_prepare(bl_solver *s, bl_error *err) {
   int nb = p->base.nb, na = s->axles.n;
   bl_structure *st = &p->st;
   st->nb = nb, st->nd = na, st->nq = nb + na;
-  st->x_lo = -m->rail.L0, st->x_hi = m->bridge.L + m->rail.L0;
+  st->x_lo = -m->rail.L0, st->x_hi = bl_model_deck_length(m) + m->rail.L0;
   st->bm = p->base.bm, st->contact = a2_contact, st->border = a2_border, st->data = p;
   st->sparse_d = 1;
   if (bl_arrow_alloc(&st->M, nb, na) || bl_arrow_alloc(&st->C, nb, na) || bl_arrow_alloc(&st->K, nb, na))
@@ -190,4 +192,4 @@ static void a2_destroy(bl_solver *s) {
 
 static const bl_structure *a2_structure(const bl_solver *s) { return &((const a2 *)s->impl)->st; }
 
-const bl_solver_ops bl_approach2_ops = {"approach2", a2_prepare, a2_run, a2_destroy, a2_structure, NULL, NULL, 0};
+const bl_solver_ops bl_approach2_ops = {"approach2", a2_prepare, a2_run, a2_destroy, a2_structure, NULL, NULL, 1};

@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "ballast/bridge.h"
+#include "ballast/chain.h"
 #include "ballast/model.h"
 #include "ballast/soil.h"
 #include "gauss8.h"
@@ -105,6 +106,7 @@ void bl_bridge_modes_free(bl_bridge_modes *bm) {
   free(bm->lambda), free(bm->A), free(bm->B), free(bm->sym), free(bm->omega), free(bm->mass);
   free(bm->s), free(bm->cA), free(bm->cB), free(bm->ck), free(bm->Mgen), free(bm->a), free(bm->b);
   free(bm->f_Hz), free(bm->zeta);
+  bl_chain_modes_free(bm->chain);
   free(bm);
 }
 
@@ -270,6 +272,24 @@ static int complex_modes(bl_bridge_modes *bm, double cob, double zeta, bl_error 
   return 0;
 }
 
+/* The modes of a chain of spans (bridge.h: chain). */
+static int chain_modes(const bl_model *m, int n, bl_bridge_modes *bm, bl_error *err) {
+  bl_deck d = m->deck;
+  for (int s = 0; s < d.n; s++) d.span[s].rhoA -= m->rail.sleeper_mass;
+  int rc = bl_chain_modes_new(&d, n, 0, &bm->chain, err);
+  if (rc) return rc;
+  if (bm->chain->n < n)
+    return bl_error_set(err, BL_ENUM, "bridge.spans: %d chain modes found, %d wanted (solver.Nb)", bm->chain->n, n);
+  const bl_chain_modes *cm = bm->chain;
+  bm->L = cm->x0[d.n], bm->EI = d.span[0].EI, bm->rhoA = d.span[0].rhoA;
+  for (int i = 0; i < n; i++) {
+    const double w = cm->omega[i], z = cm->zeta[i];
+    bm->omega[i] = w, bm->mass[i] = 1.0, bm->zeta[i] = z, bm->f_Hz[i] = cm->f_Hz[i];
+    bm->s[i] = w * (-z + I * sqrt(1 - z * z));
+  }
+  return 0;
+}
+
 int bl_bridge_modes_new(const bl_model *m, int n, bl_bridge_modes **out, bl_error *err) {
   *out = NULL;
   if (n < 1 || n > 200) return bl_error_set(err, BL_EINVAL, "number of bridge modes %d: expected 1..200", n);
@@ -278,11 +298,16 @@ int bl_bridge_modes_new(const bl_model *m, int n, bl_bridge_modes **out, bl_erro
     bl_bridge_modes_free(bm);
     return bl_error_set(err, BL_ENOMEM, "out of memory (bridge modes)");
   }
+  int rc = 0;
+  if (bl_model_is_chain(m)) {
+    if ((rc = chain_modes(m, n, bm, err))) goto fail;
+    *out = bm;
+    return 0;
+  }
   bm->L = m->bridge.L;
   bm->EI = m->bridge.EI;
   bm->rhoA = bl_model_bridge_rhoA(m);
   bm->soil = m->bridge.supports == BL_SUPPORT_SOIL;
-  int rc = 0;
   if (bm->soil && (rc = bl_model_soil(m, &bm->k_b, &bm->c_b, &bm->m_b, err))) goto fail;
   if ((rc = real_modes(bm, err))) goto fail;
   if ((rc = complex_modes(bm, m->ballast.cob, m->bridge.zeta, err))) goto fail;
@@ -315,6 +340,10 @@ static void shape_r(const bl_bridge_modes *bm, int m, double x, double d[4]) {
 }
 
 void bl_bridge_mode_eval(const bl_bridge_modes *bm, int m, double x, double *phi, double *d1, double *d2) {
+  if (bm->chain) {
+    bl_chain_mode_eval(bm->chain, m, x, phi, d1, d2);
+    return;
+  }
   double d[4];
   shape_r(bm, m, x, d);
   if (phi) *phi = d[0];
@@ -324,6 +353,11 @@ void bl_bridge_mode_eval(const bl_bridge_modes *bm, int m, double x, double *phi
 
 double bl_bridge_mode_d3(const bl_bridge_modes *bm, int m, double x) {
   double d[4];
+  if (bm->chain) {
+    const int s = bl_chain_span_at(bm->chain, x);
+    bl_chain_mode_local(bm->chain, m, s, x - bm->chain->x0[s], d);
+    return d[3];
+  }
   shape_r(bm, m, x, d);
   return d[3];
 }

@@ -38,7 +38,7 @@ static const double G3W[3] = {0.5555555555555556, 0.8888888888888888, 0.55555555
 void bl_modal_quadrature(const bl_model *m, const bl_modal_base *b, bl_quad_fn fn, void *ctx) {
   int nb = b->nb; /* <= BL_MODAL_NB_MAX (bl_modal_base_new) */
   double B[3 * BL_MODAL_NB_MAX] = {0}, R[3 * BL_MODAL_NB_MAX] = {0};
-  double Lb = m->bridge.L;
+  double Lb = bl_model_deck_length(m); /* a chain: the whole deck (the Psi mesh has nodes at every support) */
   if (b->psi) {
     const bl_rail_psi *p = b->psi;
     /* Psi decays like exp(-beta |x|) away from the bridge: beyond 16/beta the
@@ -76,21 +76,26 @@ typedef struct blk_ctx {
   int nb, rail;
   double *M, *C, *K;
   double rhoAb, rhoAr;
+  double EIb;
 } blk_ctx;
 
 static void blk_point(void *vp, double x, double w, int onb, const double *B, const double *R) {
-  (void)x;
   blk_ctx *c = vp;
   const bl_model *m = c->m;
   int nb = c->nb;
+  double EIb = c->EIb, rhoAb = c->rhoAb;
+  if (onb && m->deck.n >= 1) { /* a chain: the span under x (a Gauss point, never on a support) */
+    const bl_span *sp = &m->deck.span[bl_deck_span_at(&m->deck, x)];
+    EIb = sp->EI, rhoAb = sp->rhoA - m->rail.sleeper_mass;
+  }
   double kz = m->ballast.kz, cz = m->ballast.cz, kx = m->ballast.kx, cx = m->ballast.cx;
   double rb = m->ballast.rb, rr = m->ballast.rr;
   for (int i = 0; i < nb; i++)
     for (int j = 0; j < nb; j++) {
       double mm = 0, cc = 0, kk = 0;
       if (onb) {
-        mm += c->rhoAb * B[i] * B[j];
-        kk += m->bridge.EI * B[2 * nb + i] * B[2 * nb + j];
+        mm += rhoAb * B[i] * B[j];
+        kk += EIb * B[2 * nb + i] * B[2 * nb + j];
         cc += m->ballast.cob * B[i] * B[j];
       }
       if (c->rail) {
@@ -114,7 +119,7 @@ void bl_modal_bridge_blocks(const bl_model *m, const bl_modal_base *b, int with_
                             double *K) {
   int nb = b->nb;
   memset(M, 0, sizeof(double) * nb * nb), memset(C, 0, sizeof(double) * nb * nb), memset(K, 0, sizeof(double) * nb * nb);
-  blk_ctx c = {m, nb, with_rail, M, C, K, bl_model_bridge_rhoA(m), bl_model_rail_rhoA(m)};
+  blk_ctx c = {m, nb, with_rail, M, C, K, bl_model_bridge_rhoA(m), bl_model_rail_rhoA(m), m->bridge.EI};
   bl_modal_quadrature(m, b, blk_point, &c);
   const bl_bridge_modes *bm = b->bm;
   if (bm->soil) {
@@ -131,5 +136,7 @@ void bl_modal_bridge_blocks(const bl_model *m, const bl_modal_base *b, int with_
     }
   }
   /* structural damping: 2 zeta omega_m M_m on each bridge mode (Sect. 5.4) */
-  for (int i = 0; i < nb; i++) C[i * nb + i] += 2.0 * m->bridge.zeta * bm->omega[i] * bm->mass[i];
+  /* (a chain: each mode its energy-weighted span zeta, bridge.h) */
+  for (int i = 0; i < nb; i++)
+    C[i * nb + i] += 2.0 * (bm->chain ? bm->zeta[i] : m->bridge.zeta) * bm->omega[i] * bm->mass[i];
 }

@@ -67,7 +67,11 @@ static inline int locate(const bl_rail_psi *p, double x, double *t, double *h) {
   double L0 = -p->x0, Lb = p->x1 - L0;
   int e;
   if (x < 0) e = (int)((x - p->x0) * p->e1);
-  else if (x < Lb) e = p->n1 + (int)(x * p->e2);
+  else if (x < Lb && p->ns > 0) {
+    int s = 0;
+    while (s + 1 < p->ns && x >= p->xs[s + 1]) s++;
+    e = p->es[s] + (int)((x - p->xs[s]) * p->ek[s]);
+  } else if (x < Lb) e = p->n1 + (int)(x * p->e2);
   else e = p->n1 + p->n2 + (int)((x - Lb) * p->e1);
   if (e < 0) e = 0;
   if (e > p->nel - 1) e = p->nel - 1;
@@ -146,8 +150,13 @@ void bl_rail_psi_free(bl_rail_psi *p) {
 int bl_rail_psi_new(const bl_model *m, const bl_bridge_modes *bm, double h_m, bl_rail_psi **out, bl_error *err) {
   *out = NULL;
   if (h_m <= 0) h_m = 0.01;
-  double L0 = m->rail.L0, Lb = m->bridge.L;
-  int n1 = (int)ceil(L0 / h_m), n2 = (int)ceil(Lb / h_m);
+  double L0 = m->rail.L0, Lb = bl_model_deck_length(m);
+  const int ns = m->deck.n;
+  int n1 = (int)ceil(L0 / h_m), n2 = (int)ceil(Lb / h_m), nsg[BL_SPANS_MAX];
+  if (ns >= 1) {
+    n2 = 0;
+    for (int s = 0; s < ns; s++) n2 += nsg[s] = (int)ceil(m->deck.span[s].L / h_m - 1e-9);
+  }
   int nel = 2 * n1 + n2, nn = nel + 1, ndof = 2 * nn, nm = bm->n;
   bl_rail_psi *p = calloc(1, sizeof *p);
   if (!p) return bl_error_set(err, BL_ENOMEM, "out of memory (rail shapes)");
@@ -165,7 +174,23 @@ int bl_rail_psi_new(const bl_model *m, const bl_bridge_modes *bm, double h_m, bl
     return bl_error_set(err, BL_ENOMEM, "out of memory (rail shapes)");
   }
   for (int i = 0; i <= n1; i++) p->xn[i] = -L0 + L0 * i / n1;
-  for (int i = 1; i <= n2; i++) p->xn[n1 + i] = Lb * i / n2;
+  if (ns == 0)
+    for (int i = 1; i <= n2; i++) p->xn[n1 + i] = Lb * i / n2;
+  else {
+    /* a chain: uniform in each span, a node on every support */
+    p->ns = ns;
+    double xs = 0.0;
+    for (int s = 0, e = n1; s < ns; s++) {
+      const double L = m->deck.span[s].L;
+      p->es[s] = e, p->xs[s] = xs, p->ek[s] = nsg[s] / L;
+      for (int i = 1; i <= nsg[s]; i++) p->xn[e + i] = xs + L * i / nsg[s];
+      e += nsg[s];
+      xs += L;
+      p->xn[e] = xs;
+    }
+    p->xs[ns] = xs;
+    Lb = xs;
+  }
   p->e1 = n1 / L0, p->e2 = n2 / Lb;
   for (int i = 1; i <= n1; i++) p->xn[n1 + n2 + i] = Lb + L0 * i / n1;
   for (int e = 0; e < nel; e++) p->ih[e] = 1.0 / (p->xn[e + 1] - p->xn[e]);
@@ -185,8 +210,16 @@ int bl_rail_psi_new(const bl_model *m, const bl_bridge_modes *bm, double h_m, bl
         for (int md = 0; md < nm; md++) {
           double ph, d1, d2;
           bl_bridge_mode_eval(bm, md, xa + t * h, &ph, &d1, &d2);
-          double f = kz * ph + rb * rr * kx * d2; /* right side of eq. (26) */
-          for (int a = 0; a < 4; a++) rhs[(size_t)md * ndof + 2 * e + a] += w * f * N[a];
+          if (ns == 0) {
+            double f = kz * ph + rb * rr * kx * d2; /* right side of eq. (26) */
+            for (int a = 0; a < 4; a++) rhs[(size_t)md * ndof + 2 * e + a] += w * f * N[a];
+          } else {
+            /* a chain: the weak form of eq. (26), -kx rr rb phi' against the
+             * test slope, so that the kinks of phi' at the deck joints (each
+             * deck end its own rotation) need no boundary terms */
+            for (int a = 0; a < 4; a++)
+              rhs[(size_t)md * ndof + 2 * e + a] += w * (kz * ph * N[a] - rb * rr * kx * d1 * dN[a]);
+          }
         }
       }
     }

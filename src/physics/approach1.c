@@ -105,7 +105,7 @@ static int a1_prepare(bl_solver *s, bl_error *err) {
   p->Nr = nr, p->L0 = m->rail.L0, p->k1 = M_PI / bl_model_rail_length(m);
   bl_structure *st = &p->st;
   st->nb = nb, st->nd = nr, st->nq = nb + nr;
-  st->x_lo = -m->rail.L0, st->x_hi = m->bridge.L + m->rail.L0;
+  st->x_lo = -m->rail.L0, st->x_hi = bl_model_deck_length(m) + m->rail.L0; /* a chain: the whole deck */
   st->bm = p->base.bm, st->contact = a1_contact, st->border = NULL, st->data = p;
   if (bl_arrow_alloc(&st->M, nb, nr) || bl_arrow_alloc(&st->C, nb, nr) || bl_arrow_alloc(&st->K, nb, nr)) {
     s->impl = p;
@@ -190,4 +190,4 @@ static int a1_speed_error(const bl_solver *s, double v, bl_error *err) {
 }
 
 const bl_solver_ops bl_approach1_ops = {"approach1", a1_prepare,   a1_run,        a1_destroy,
-                                        a1_structure, a1_max_speed, a1_speed_error, 0};
+                                        a1_structure, a1_max_speed, a1_speed_error, 1};

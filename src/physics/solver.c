@@ -61,10 +61,10 @@ static int solver_new(const bl_model *m, bl_approach a, int need_train, bl_solve
     bl_deck_describe(&m->deck, lay, sizeof lay);
     return bl_error_set(err, BL_EINVAL,
                         "bridge.spans = %d spans (%s): the %s solver (and `ballast modes`) takes one span only so "
-                        "far; the track coupling of a chain in Approach 1 and the bridge-only time integration is "
-                        "not implemented (issue 22). A chain runs in Approach 2 and the FE reference "
-                        "(solver.approach = \"2\", \"fe\") and has its modes in `ballast info` and the moving-load "
-                        "model; allowed here: a model without bridge.spans, or Approach 2 or the FE reference",
+                        "far; the bridge-only time integration of a chain is not implemented (issue 22). A chain "
+                        "runs in Approach 1, Approach 2 and the FE reference (solver.approach = \"1\", \"2\", "
+                        "\"fe\") and has its modes in `ballast info` and the moving-load model; allowed here: a "
+                        "model without bridge.spans, or one of those solvers",
                         m->deck.n, lay, ops->name);
   }
   if (need_train) {

@@ -5,11 +5,11 @@
 -- share/doc/model.md "Multi-span decks").  The track, ballast, train and
 -- study are those of paper-application (ICE 3, 0.8125 % damping).
 -- So far the chain's modes (`ballast info three-span-chain`), the
--- bridge-only moving-load model, Approach 2 and the FE reference
--- (`--approach 2`, `--approach fe`: the track over all decks) take a chain;
--- Approach 1, the bridge-only time integration, `ballast modes` and
--- `ballast check` refuse it with a message (their track coupling of the
--- chain is not implemented yet).
+-- bridge-only moving-load model, Approach 1, Approach 2 and the FE
+-- reference (the track over all decks) take a chain; the bridge-only time
+-- integration, `ballast modes` and `ballast check` refuse it with a
+-- message.  Approach 1 keeps the rail-mode density of the single span
+-- with Nr = 150 on this 112.5 m rail (model.md "Multi-span decks").
 return {
   bridge = {
     L = 17.5, EI = 1.356e10, rhoA = 7830,   -- Table 1 (the single-span values; every span inherits them)

@@ -37,6 +37,21 @@ refuse history $C --speed 60 --approach bridge
 # `ballast modes` takes the chain with Approach 1's matrices: the coupled track-chain modes
 "$ballast" modes $C >"$tmp/modes.txt" 2>"$tmp/err" || fail "modes $C: exit $? ($(head -c 300 "$tmp/err"))"
 grep -q '^Coupled track-bridge modes of three-span-chain' "$tmp/modes.txt" || fail "modes $C: no coupled modes"
+grep -q '^Each deck alone' "$tmp/modes.txt" || fail "modes $C: no single-deck modes beside the chain's"
+# the track couples the three equal decks: their first frequency splits into three; the
+# middle one, with the middle deck at rest by symmetry, is the single deck's (measured
+# 3e-7), the outer two are 0.11 % below and above it (kx = 10.4e6 N/m^2; 0.14 % with kx = 0)
+"$ballast" modes $C --json >"$tmp/modes.json" || fail "modes $C --json: exit $?"
+python3 - "$tmp/modes.json" <<'PY' || fail "modes $C: the chain's coupled modes against the single deck's"
+import json, sys
+d = json.load(open(sys.argv[1]))
+f = [m["f_Hz"] for m in d["modes"]][:3]
+s = d["single_decks"]
+assert len(s) == 3 and all(x["f_Hz"] == s[0]["f_Hz"] for x in s), s
+fs = s[0]["f_Hz"][0]
+assert abs(f[1] - fs) < 1e-5 * fs, (f, fs)
+assert f[0] < fs * (1 - 5e-4) and f[2] > fs * (1 + 5e-4), (f, fs)
+PY
 refuse check $C --line-speed 300
 refuse check $C --line-speed 300 --solver 2
 # the single span's values would not change a chain: refused, not ignored

@@ -1,7 +1,10 @@
 /* cmd_modes.c - `ballast modes MODEL [--json]` (issue 4): natural
  * frequencies and damping ratios of the coupled track-bridge(-soil) system
  * without the train, and the stiffening of Sect. 5.4.1: the first frequency
- * for kx x {0, 0.5, 1, 2, 5, 10}. */
+ * for kx x {0, 0.5, 1, 2, 5, 10}.  A chain of decks (issue 22): the coupled
+ * modes of the whole chain, and beside them each deck alone (the
+ * single-span model of that span on the same track), so that the coupling
+ * through the track at the joints shows. */
 #include <stdio.h>
 #include <string.h>
 
@@ -26,6 +29,22 @@ static const cli_cmd modes_cmd = {
     "without the train (eigenvalues of the Approach 1 state-space matrices), and the first\n"
     "frequencies for kx scaled by 0, 0.5, 1, 2, 5 and 10 (the stiffening of Sect. 5.4.1).",
     NULL, modes_opts, 1, 1};
+
+/* The modes of span s of a chain as a single-span model (deck.n = 0, the
+ * span's L, EI, rhoA, zeta; the same track, ballast and soil). */
+static int single_deck_modes(const bl_model *m, int s, double *f, double *zeta, int *n, char *msg, size_t len) {
+  bl_model mk;
+  bl_error e;
+  bl_error_clear(&e);
+  if (bl_model_copy(&mk, m, &e) != 0) return snprintf(msg, len, "%s", e.msg), 1;
+  const bl_span sp = m->deck.span[s];
+  memset(&mk.deck, 0, sizeof mk.deck);
+  mk.bridge.L = sp.L, mk.bridge.EI = sp.EI, mk.bridge.rhoA = sp.rhoA, mk.bridge.zeta = sp.zeta;
+  int rc = bl_solver_modes(&mk, NTAB, f, zeta, n, &e);
+  if (rc) snprintf(msg, len, "%s", e.msg);
+  bl_model_free(&mk);
+  return rc != 0;
+}
 
 typedef struct kx_row {
   double factor, kx;
@@ -77,6 +96,13 @@ int bl_cmd_modes(int argc, char **argv) {
     bl_model_free(&mk);
   }
 
+  const int ns = cm.m.deck.n;
+  kx_row single[BL_SPANS_MAX];
+  for (int s = 0; s < ns; s++) {
+    memset(&single[s], 0, sizeof single[s]);
+    single[s].ok = !single_deck_modes(&cm.m, s, single[s].f, single[s].zeta, &single[s].n, single[s].err,
+                                      sizeof single[s].err);
+  }
   if (cli_flag(&a, "json")) {
     bl_json j;
     bl_json_begin(&j, stdout);
@@ -107,6 +133,23 @@ int bl_cmd_modes(int argc, char **argv) {
       bl_json_end(&j);
     }
     bl_json_end(&j);
+    if (ns >= 1) {
+      bl_json_arr(&j, "single_decks"); /* each deck alone on the same track */
+      for (int s = 0; s < ns; s++) {
+        bl_json_obj(&j, NULL);
+        bl_json_int(&j, "span", s + 1);
+        bl_json_num(&j, "L_m", cm.m.deck.span[s].L);
+        bl_json_arr(&j, "f_Hz");
+        for (int k = 0; k < single[s].n && single[s].ok; k++) bl_json_num(&j, NULL, single[s].f[k]);
+        bl_json_end(&j);
+        bl_json_arr(&j, "zeta");
+        for (int k = 0; k < single[s].n && single[s].ok; k++) bl_json_num(&j, NULL, single[s].zeta[k]);
+        bl_json_end(&j);
+        if (!single[s].ok) bl_json_str(&j, "error", single[s].err);
+        bl_json_end(&j);
+      }
+      bl_json_end(&j);
+    }
     bl_json_end(&j);
   } else {
     printf("Coupled track-bridge%s modes of %s without train (Approach 1 matrices, Nb = %d, "
@@ -132,6 +175,24 @@ int bl_cmd_modes(int argc, char **argv) {
       printf(" %10.4f\n", t->n > 0 ? 100 * t->zeta[0] : 0.0);
     }
     if (kx0 == 0) printf("  (ballast.kx is 0 in this model: every row equals the first)\n");
+    if (ns >= 1) {
+      printf("\nEach deck alone: the single-span model of the span on the same track (kx = %.4g N/m^2);\n"
+             "the chain's modes above differ from these by the coupling of the decks through the track\n", kx0);
+      printf("  %6s %8s %11s %11s %11s %10s\n", "span", "L [m]", "f1 [Hz]", "f2 [Hz]", "f3 [Hz]", "zeta1 [%]");
+      for (int s = 0; s < ns; s++) {
+        const kx_row *t = &single[s];
+        if (!t->ok) {
+          printf("  %6d %8.3f  failed: %s\n", s + 1, cm.m.deck.span[s].L, t->err);
+          continue;
+        }
+        printf("  %6d %8.3f", s + 1, cm.m.deck.span[s].L);
+        for (int k = 0; k < NTAB; k++) {
+          if (k < t->n) printf(" %11.4f", t->f[k]);
+          else printf(" %11s", "-");
+        }
+        printf(" %10.4f\n", t->n > 0 ? 100 * t->zeta[0] : 0.0);
+      }
+    }
   }
   cli_model_free(&cm);
   return 0;

@@ -6,8 +6,8 @@
 -- study are those of paper-application (ICE 3, 0.8125 % damping).
 -- So far the chain's modes (`ballast info three-span-chain`), the
 -- bridge-only moving-load model, Approach 1, Approach 2 and the FE
--- reference (the track over all decks) take a chain; the bridge-only time
--- integration, `ballast modes` and `ballast check` refuse it with a
+-- reference (the track over all decks) and `ballast modes` take a chain;
+-- the bridge-only time integration and `ballast check` refuse it with a
 -- message.  Approach 1 keeps the rail-mode density of the single span
 -- with Nr = 150 on this 112.5 m rail (model.md "Multi-span decks").
 return {

@@ -60,6 +60,15 @@ cases+=(
   "check-bridge-hslm-today|(reference)|$B check paper-application --line-speed 300 --mass-bounds off --refine off --json $out/ct.json"
   "check-bridge-hslm-en|<= 4 x today CPU|$B check paper-application --line-speed 300 --set bridge.rhoA_ballast=4000 --json $out/ce.json"
 )
+# ---- issue 22 (helper chain): Approach 2 on a chain of decks -----------------
+# three-span-chain (three 17.5 m decks, the rail over all of them), the same
+# train, irregularity and 161 speeds as a2-spectrum-ice3, 101 points per span
+# (study.points = 301 over the 52.5 m deck: 100 intervals per span, the joints
+# shared); target: CPU time <= 4 x a2-spectrum-ice3 (the machine is shared)
+cases+=(
+  "a2-spectrum-chain3|<= 4 x a2-spectrum cpu|$B spectrum three-span-chain --approach 2 ${IRR[*]} --set study.points=301 --csv $out/sc.csv"
+  "a2-spectrum-chain3-nb18|(info: 6 modes per deck)|$B spectrum three-span-chain --approach 2 ${IRR[*]} --set study.points=301 --set solver.Nb=18 --csv $out/sc18.csv"
+)
 # ---- end of the check block -------------------------------------------------
 # crossing timings without process start-up (ballast bench: median of 5)
 micro=(

@@ -23,8 +23,8 @@ refuse() {
 }
 
 C=three-span-chain
-for a in bridge; do refuse spectrum $C --approach $a --speeds 60:70:10 --csv "$tmp/s.csv"; done
-[ -e "$tmp/s.csv" ] && fail "a refused spectrum left s.csv"
+refuse check $C --line-speed 300 --json "$tmp/c.json"
+[ -e "$tmp/c.json" ] && fail "a refused check left c.json"
 # the FE reference takes the chain (the track over all decks; moving loads: no step limit)
 "$ballast" spectrum $C --approach fe --speeds 60:70:10 --set train.vehicle=loads --set solver.fe_h=0.245 \
   --csv "$tmp/fe.csv" >/dev/null 2>"$tmp/err" || fail "FE spectrum of the chain: exit $? ($(head -c 300 "$tmp/err"))"
@@ -33,7 +33,8 @@ for a in bridge; do refuse spectrum $C --approach $a --speeds 60:70:10 --csv "$t
 "$ballast" spectrum $C --approach 2 --speeds 60:70:10 --csv "$tmp/a2.csv" >/dev/null 2>"$tmp/err" ||
   fail "Approach 2 spectrum of the chain: exit $? ($(head -c 300 "$tmp/err"))"
 [ "$(grep -c '^[67]0' "$tmp/a2.csv")" -eq 2 ] || fail "Approach 2 spectrum of the chain: not two rows"
-refuse history $C --speed 60 --approach bridge
+"$ballast" history $C --speed 60 --approach bridge >/dev/null 2>"$tmp/err" ||
+  fail "history $C --approach bridge: exit $? ($(head -c 300 "$tmp/err"))"
 # `ballast modes` takes the chain with Approach 1's matrices: the coupled track-chain modes
 "$ballast" modes $C >"$tmp/modes.txt" 2>"$tmp/err" || fail "modes $C: exit $? ($(head -c 300 "$tmp/err"))"
 grep -q '^Coupled track-bridge modes of three-span-chain' "$tmp/modes.txt" || fail "modes $C: no coupled modes"

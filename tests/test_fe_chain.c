@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "ballast/ballast.h"
+#include "ballast/chain.h"
 #include "ballast/moving_loads.h"
 #include "solver_impl.h"
 #include "fe.h"
@@ -261,10 +262,71 @@ static void test_energy_chain(void **st) {
   bl_model_free(&m);
 }
 
+/* The bridge-only time integration on a chain (--approach bridge: the
+ * chain's modes, Newmark in the shared engine) against the moving-load
+ * model of the chain (the same modes, each integrated exactly for the
+ * piecewise-linear load): three unequal decks with joints, Nb = 9 modes
+ * against the modes up to the ninth frequency, moving loads at two
+ * speeds, dt = 0.1 ms; each deck's max w and max a.  (The chain's modes
+ * are scaled to max|phi| = 1, so the engine's growth guard on the modal
+ * coordinates reads deflections, as for the single span.) */
+static void test_bridge_only_chain(void **st) {
+  (void)st;
+  bl_model m;
+  base_model(&m);
+  car_loads4(&m);
+  m.deck.n = 3;
+  m.deck.span[0] = (bl_span){17.5, 1.356e10, 7830, 0.01};
+  m.deck.span[1] = (bl_span){20.0, 2.0e10, 9000, 0.02};
+  m.deck.span[2] = (bl_span){15.0, 1.0e10, 7000, 0.005};
+  m.deck.joint[0] = m.deck.joint[1] = BL_JOINT_JOINT;
+  m.solver.Nb = 9, m.solver.dt = 1e-4, m.solver.t_after = 0.5;
+  bl_error err;
+  bl_chain_modes *cm = NULL;
+  assert_int_equal(bl_chain_modes_new(&m.deck, 10, 0, &cm, &err), 0);
+  const double f_lim = 0.5 * (cm->f_Hz[8] + cm->f_Hz[9]);
+  bl_chain_modes_free(cm);
+  bl_ml_plan *pl = NULL;
+  assert_int_equal(bl_ml_chain_plan_new(&m, &m.train.cars, f_lim, 0, 41, &pl, &err), 0);
+  assert_int_equal(bl_ml_nmodes(pl), 9);
+  const int npt = 41;
+  double x[3 * 41];
+  for (int s = 0, i = 0; s < 3; s++)
+    for (int j = 0; j < npt; j++, i++) x[i] = bl_deck_x0(&m.deck, s) + m.deck.span[s].L * j / (npt - 1);
+  bl_solver *sv = NULL;
+  int rc = bl_solver_new_approach(&m, BL_APPROACH_BRIDGE, &sv, &err);
+  if (rc) fprintf(stderr, "%s\n", err.msg);
+  assert_int_equal(rc, 0);
+  const double speeds[2] = {50, 80};
+  for (int iv = 0; iv < 2; iv++) {
+    bl_ml_peaks all, ps[3];
+    assert_int_equal(bl_ml_run_spans(pl, speeds[iv], 1e-4, &all, ps, &err), 0);
+    peakrec r;
+    bl_run_opts o = {3 * npt, x, NULL, -1, 1};
+    bl_recorder rec = {&r, pk_begin, pk_push, NULL, NULL};
+    rc = bl_solver_run(sv, speeds[iv], &o, &rec, NULL, &err);
+    if (rc) fprintf(stderr, "%s\n", err.msg);
+    assert_int_equal(rc, 0);
+    for (int s = 0; s < 3; s++) {
+      double w = 0, a = 0;
+      for (int j = 0; j < npt; j++) w = fmax(w, r.w[s * npt + j]), a = fmax(a, r.a[s * npt + j]);
+      print_message("v = %g m/s deck %d: bridge-only Newmark w %.6e a %.5f, moving loads w %.6e a %.5f "
+                    "(%.4f %%, %.3f %%)\n", speeds[iv], s + 1, w, a, ps[s].w_max, ps[s].a_max,
+                    100 * rel(w, ps[s].w_max), 100 * rel(a, ps[s].a_max));
+      assert_true(rel(w, ps[s].w_max) < 1e-4); /* measured <= 1.0e-5 */
+      assert_true(rel(a, ps[s].a_max) < 5e-3); /* measured <= 9.4e-4 (Newmark's step, peak sampling) */
+    }
+  }
+  bl_solver_free(sv);
+  bl_ml_plan_free(pl);
+  bl_model_free(&m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mesh_chain),
       cmocka_unit_test(test_energy_chain),
+      cmocka_unit_test(test_bridge_only_chain),
       cmocka_unit_test(test_reduction),
       cmocka_unit_test(test_rigid_track_limit),
   };

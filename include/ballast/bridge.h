@@ -34,10 +34,13 @@ typedef struct bl_bridge_modes {
   double *f_Hz, *zeta;   /* |s|/2pi and -Re(s)/|s| */
   /* a chain of spans (issue 22, model->deck.n >= 1): the real modes are the
    * chain's (chain.h, rigid supports, rhoA_s less rail.sleeper_mass),
-   * mass-normalised (mass = 1), x along the whole deck 0 .. L; zeta is the
+   * divided by scale[m], their largest |phi| (sampled), so that max|phi| = 1
+   * and the modal coordinate is a deflection as for the single span (mass =
+   * 1 / scale^2), x along the whole deck 0 .. L; zeta is the
    * energy-weighted span zeta, s = omega (-zeta + i sqrt(1 - zeta^2)); the
    * single-span shape data (lambda, A, B, sym, cA, ...) are zero.  Owned. */
   struct bl_chain_modes *chain;
+  double *scale;
 } bl_bridge_modes;
 
 /* Compute n modes of the model's bridge (supports, soil, cob, zeta); a

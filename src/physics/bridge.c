@@ -107,6 +107,7 @@ void bl_bridge_modes_free(bl_bridge_modes *bm) {
   free(bm->s), free(bm->cA), free(bm->cB), free(bm->ck), free(bm->Mgen), free(bm->a), free(bm->b);
   free(bm->f_Hz), free(bm->zeta);
   bl_chain_modes_free(bm->chain);
+  free(bm->scale);
   free(bm);
 }
 
@@ -282,9 +283,21 @@ static int chain_modes(const bl_model *m, int n, bl_bridge_modes *bm, bl_error *
     return bl_error_set(err, BL_ENUM, "bridge.spans: %d chain modes found, %d wanted (solver.Nb)", bm->chain->n, n);
   const bl_chain_modes *cm = bm->chain;
   bm->L = cm->x0[d.n], bm->EI = d.span[0].EI, bm->rhoA = d.span[0].rhoA;
+  if (!(bm->scale = malloc(sizeof(double) * (size_t)n))) return bl_error_set(err, BL_ENOMEM, "out of memory (chain modes)");
+  for (int i = 0; i < n; i++) {
+    /* max |phi| sampled at 400 points per span and the span's ends */
+    double c = 0.0;
+    for (int s = 0; s < d.n; s++)
+      for (int j = 0; j <= 400; j++) {
+        double v[4];
+        bl_chain_mode_local(cm, i, s, d.span[s].L * j / 400, v);
+        c = fmax(c, fabs(v[0]));
+      }
+    bm->scale[i] = c > 0 ? c : 1.0;
+  }
   for (int i = 0; i < n; i++) {
     const double w = cm->omega[i], z = cm->zeta[i];
-    bm->omega[i] = w, bm->mass[i] = 1.0, bm->zeta[i] = z, bm->f_Hz[i] = cm->f_Hz[i];
+    bm->omega[i] = w, bm->mass[i] = 1.0 / (bm->scale[i] * bm->scale[i]), bm->zeta[i] = z, bm->f_Hz[i] = cm->f_Hz[i];
     bm->s[i] = w * (-z + I * sqrt(1 - z * z));
   }
   return 0;
@@ -342,6 +355,10 @@ static void shape_r(const bl_bridge_modes *bm, int m, double x, double d[4]) {
 void bl_bridge_mode_eval(const bl_bridge_modes *bm, int m, double x, double *phi, double *d1, double *d2) {
   if (bm->chain) {
     bl_chain_mode_eval(bm->chain, m, x, phi, d1, d2);
+    const double c = bm->scale[m];
+    if (phi) *phi /= c;
+    if (d1) *d1 /= c;
+    if (d2) *d2 /= c;
     return;
   }
   double d[4];
@@ -356,7 +373,7 @@ double bl_bridge_mode_d3(const bl_bridge_modes *bm, int m, double x) {
   if (bm->chain) {
     const int s = bl_chain_span_at(bm->chain, x);
     bl_chain_mode_local(bm->chain, m, s, x - bm->chain->x0[s], d);
-    return d[3];
+    return d[3] / bm->scale[m];
   }
   shape_r(bm, m, x, d);
   return d[3];

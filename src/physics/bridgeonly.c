@@ -2,7 +2,8 @@
  * (modes of Sect. 3.1, no track), loaded directly by the axles while they
  * are on the span (0 <= x_k <= Lb).  With train.vehicle = "loads" this is
  * the moving-constant-load model of Fryba; with dynamic cars the vehicles
- * ride directly on the beam. */
+ * ride directly on the beam.  A chain of decks (issue 22): the chain's modes
+ * on rigid supports (bridge.h), the axles on the whole deck. */
 #include <stdlib.h>
 #include <string.h>
 #include "modal.h"
@@ -28,7 +29,7 @@ static int bo_prepare(bl_solver *s, bl_error *err) {
   int nb = p->base.nb;
   bl_structure *st = &p->st;
   st->nb = nb, st->nd = 0, st->nq = nb;
-  st->x_lo = 0, st->x_hi = m->bridge.L;
+  st->x_lo = 0, st->x_hi = bl_model_deck_length(m); /* a chain: the whole deck */
   st->bm = p->base.bm, st->contact = bo_contact, st->data = p;
   if (bl_arrow_alloc(&st->M, nb, 0) || bl_arrow_alloc(&st->C, nb, 0) || bl_arrow_alloc(&st->K, nb, 0))
     return bl_error_set(err, BL_ENOMEM, "out of memory (bridge matrices)");
@@ -52,4 +53,4 @@ static void bo_destroy(bl_solver *s) {
 
 static const bl_structure *bo_structure(const bl_solver *s) { return &((const bo *)s->impl)->st; }
 
-const bl_solver_ops bl_bridge_ops = {"bridge", bo_prepare, bo_run, bo_destroy, bo_structure, NULL, NULL, 0};
+const bl_solver_ops bl_bridge_ops = {"bridge", bo_prepare, bo_run, bo_destroy, bo_structure, NULL, NULL, 1};

@@ -7,6 +7,7 @@
  *   cob wb'^2/2 dissipation; lumped m_b, k_b, c_b at the bridge ends.
  * Taking the energy form (not eq. 12 as printed) keeps the lever term of the
  * shear traction at a soil-supported end (share/doc/model.md). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "modal.h"
@@ -57,6 +58,24 @@ void bl_modal_quadrature(const bl_model *m, const bl_modal_base *b, bl_quad_fn f
         bl_rail_psi_eval_all(p, x, R, R + nb, R + 2 * nb);
         fn(ctx, x, w, onb, B, R);
       }
+    }
+  } else if (m->deck.n >= 1) {
+    /* a chain (bridge-only model): elements in each span, so that no Gauss
+     * point straddles a support, where phi' has a kink at a joint */
+    const int ntot = 400 + 40 * nb;
+    double x0 = 0.0;
+    for (int s = 0; s < m->deck.n; s++) {
+      const double Ls = m->deck.span[s].L;
+      const int nel = (int)ceil(ntot * Ls / Lb);
+      for (int e = 0; e < nel; e++) {
+        double xa = x0 + Ls * e / nel, h = Ls / nel;
+        for (int g = 0; g < 3; g++) {
+          double x = xa + 0.5 * h * (1 + G3X[g]), w = 0.5 * h * G3W[g];
+          for (int md = 0; md < nb; md++) bl_bridge_mode_eval(b->bm, md, x, &B[md], &B[nb + md], &B[2 * nb + md]);
+          fn(ctx, x, w, 1, B, R);
+        }
+      }
+      x0 += Ls;
     }
   } else {
     int nel = 400 + 40 * nb;

@@ -60,11 +60,8 @@ static int solver_new(const bl_model *m, bl_approach a, int need_train, bl_solve
     char lay[256];
     bl_deck_describe(&m->deck, lay, sizeof lay);
     return bl_error_set(err, BL_EINVAL,
-                        "bridge.spans = %d spans (%s): the %s solver (and `ballast modes`) takes one span only so "
-                        "far; the bridge-only time integration of a chain is not implemented (issue 22). A chain "
-                        "runs in Approach 1, Approach 2 and the FE reference (solver.approach = \"1\", \"2\", "
-                        "\"fe\") and has its modes in `ballast info` and the moving-load model; allowed here: a "
-                        "model without bridge.spans, or one of those solvers",
+                        "bridge.spans = %d spans (%s): the %s solver takes one span only; allowed: a model "
+                        "without bridge.spans",
                         m->deck.n, lay, ops->name);
   }
   if (need_train) {

@@ -4,11 +4,10 @@
 -- two (issue 22; keys in share/doc/model-files.md, mechanics in
 -- share/doc/model.md "Multi-span decks").  The track, ballast, train and
 -- study are those of paper-application (ICE 3, 0.8125 % damping).
--- So far the chain's modes (`ballast info three-span-chain`), the
--- bridge-only moving-load model, Approach 1, Approach 2 and the FE
--- reference (the track over all decks) and `ballast modes` take a chain;
--- the bridge-only time integration and `ballast check` refuse it with a
--- message.  Approach 1 keeps the rail-mode density of the single span
+-- Every solver takes the chain (Approach 1, Approach 2 and the FE
+-- reference with the track over all decks, the bridge-only models), and
+-- `ballast info` and `ballast modes` show its modes; `ballast check`
+-- refuses it with a message (not implemented for a chain yet).  Approach 1 keeps the rail-mode density of the single span
 -- with Nr = 150 on this 112.5 m rail (model.md "Multi-span decks").
 return {
   bridge = {

@@ -109,6 +109,10 @@ int bl_model_is_chain(const bl_model *m);
 
 /* Derived quantities. */
 double bl_model_deck_length(const bl_model *m);       /* Lb, or the chain's total length sum L_s */
+/* L^3 / (48 EI) of the span (a chain: the largest over its spans) [m/N]:
+ * the midspan deflection per unit load of a simply supported span, the
+ * scale of the solvers' growth guards. */
+double bl_model_span_flexibility(const bl_model *m);
 double bl_model_rail_length(const bl_model *m);       /* Lr = Lb + 2 L0 (Lb: the deck length) */
 double bl_model_bridge_rhoA(const bl_model *m);       /* rhoAb minus sleeper mass */
 double bl_model_rail_rhoA(const bl_model *m);         /* rhoAr plus sleeper mass */

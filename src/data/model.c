@@ -58,6 +58,12 @@ void bl_model_free(bl_model *m) {
 double bl_model_deck_length(const bl_model *m) {
   return m->deck.n >= 1 ? bl_deck_x0(&m->deck, m->deck.n) : m->bridge.L;
 }
+double bl_model_span_flexibility(const bl_model *m) {
+  if (m->deck.n == 0) return pow(m->bridge.L, 3) / (48.0 * m->bridge.EI);
+  double f = 0.0;
+  for (int s = 0; s < m->deck.n; s++) f = fmax(f, pow(m->deck.span[s].L, 3) / (48.0 * m->deck.span[s].EI));
+  return f;
+}
 double bl_model_rail_length(const bl_model *m) { return bl_model_deck_length(m) + 2.0 * m->rail.L0; }
 double bl_model_bridge_rhoA(const bl_model *m) { return m->bridge.rhoA - m->rail.sleeper_mass; }
 double bl_model_rail_rhoA(const bl_model *m) { return m->rail.rhoA + m->rail.sleeper_mass; }

@@ -115,7 +115,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
    * train's static loads at midspan of the simply supported beam */
   double wref = 0;
   for (int k = 0; k < na; k++) wref += fabs(w.Pst[k]);
-  wref *= pow(s->model.bridge.L, 3) / (48.0 * s->model.bridge.EI);
+  wref *= bl_model_span_flexibility(&s->model); /* a chain: its most flexible span */
   for (long step = 1; step <= nsteps; step++) {
     double t0 = (step - 1) * dt, t1 = step * dt;
     int fin = -1; /* fin: d and a finite (1), not (0), not yet known (-1) */

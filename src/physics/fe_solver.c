@@ -203,15 +203,6 @@ static double dot4(const double *N, const int *dof, const double *q) {
   return s;
 }
 
-/* Midspan static deflection per unit load of the most flexible span,
- * L^3 / (48 EI), for the growth guard. */
-static double span_flexibility(const bl_model *m) {
-  if (m->deck.n == 0) return pow(m->bridge.L, 3) / (48.0 * m->bridge.EI);
-  double f = 0.0;
-  for (int s = 0; s < m->deck.n; s++) f = fmax(f, pow(m->deck.span[s].L, 3) / (48.0 * m->deck.span[s].EI));
-  return f;
-}
-
 /* Output points: bridge element, shape functions. */
 typedef struct point_geo { int dof[4]; double N[4]; } point_geo;
 
@@ -298,7 +289,7 @@ int bl_fe_run_ctl(const bl_solver *s, double v, const bl_run_opts *opt, const bl
    * beam, w = sum P L^3 / (48 EI) (a chain: its most flexible span) */
   double wref = 0.0;
   for (int k = 0; k < nax; k++) wref += fabs(s->axles.load_N[k]);
-  wref *= span_flexibility(&s->model);
+  wref *= bl_model_span_flexibility(&s->model);
 
   int rs = 0;
   if (rec && rec->begin && (rs = rec->begin(rec->ctx, np, xp, nax, dt, nsteps + 1))) {

@@ -138,15 +138,15 @@ static double *output_points(lua_State *L, const bl_model *m, int opt, int arg, 
     if (pp && *n > pp->max)
       luaL_argerror(L, arg, lua_pushfstring(L, "field 'at': %d points, at most %d", *n, (int)pp->max));
     for (int i = 0; i < *n; i++)
-      if (!(x[i] >= 0 && x[i] <= m->bridge.L))
+      if (!(x[i] >= 0 && x[i] <= bl_model_deck_length(m)))
         luaL_argerror(L, arg, lua_pushfstring(L, "field 'at'[%d]: x = %f m is off the bridge [0, %f m]", i + 1,
-                                              x[i], m->bridge.L));
+                                              x[i], bl_model_deck_length(m)));
     return x;
   }
   *n = 2;
   x = lua_newuserdatauv(L, 2 * sizeof *x, 0);
-  x[0] = 0.25 * m->bridge.L;
-  x[1] = 0.5 * m->bridge.L;
+  x[0] = 0.25 * bl_model_deck_length(m); /* a chain: along the whole deck */
+  x[1] = 0.5 * bl_model_deck_length(m);
   return x;
 }
 
@@ -184,7 +184,7 @@ static int api_history_run(lua_State *L) {
   bl_history_init(&ah->h);
   ah->live = 1;
   luaL_setmetatable(L, BL_API_HISTORY);
-  ah->L = m->bridge.L;
+  ah->L = bl_model_deck_length(m);
   ah->speed = speed;
   ah->cutoff_Hz = bl_response_cutoff_rule(m, cutoff, rule);
   {

@@ -68,7 +68,7 @@ int bl_mc_job_check(const bl_mc_job *j, bl_error *err) {
 double bl_mc_item_cost(const bl_model *m, double speed_mps) {
   double Ltrain = bl_train_length(&m->train.cars);
   if (!isfinite(Ltrain) || Ltrain < 0.0) Ltrain = 0.0;
-  double Lr = m->bridge.L + 2.0 * m->rail.L0;
+  double Lr = bl_model_rail_length(m); /* a chain: its whole deck */
   double t_after = m->solver.t_after > 0.0 ? m->solver.t_after : 0.0;
   double dt = m->solver.dt > 0.0 ? m->solver.dt : 1.0;
   double t = (Lr + Ltrain) / speed_mps + t_after;

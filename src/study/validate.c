@@ -59,7 +59,7 @@ int bl_model_validate(const bl_model *m, bl_error *err, char *warn, size_t warn_
      * at A gives the axles a velocity jump at t = 0 */
     const double *x = m->irregularity.file_x, *r = m->irregularity.file_r;
     int n = m->irregularity.file_n, i = 0;
-    double xa = -m->rail.L0, xd = m->bridge.L + m->rail.L0, rA, slope;
+    double xa = -m->rail.L0, xd = bl_model_deck_length(m) + m->rail.L0, rA, slope;
     if (xa <= x[0] || xa >= x[n - 1]) { /* outside the data r is held constant */
       rA = xa <= x[0] ? r[0] : r[n - 1];
       slope = 0;

@@ -55,7 +55,7 @@ static void run_job(bl_verify_job *j, volatile const int *cancel) {
   double t1 = now_s();
   j->prep_s = t1 - t0;
   if (j->rc) return;
-  const double L = j->m->bridge.L, x[2] = {0.25 * L, 0.5 * L};
+  const double L = bl_model_deck_length(j->m), x[2] = {0.25 * L, 0.5 * L}; /* a chain: the whole deck */
   bl_run_opts o = {2, x, cancel, -1.0, 0};
   bl_recorder rec = bl_history_recorder(&j->h);
   j->rc = bl_solver_run(s, j->v, &o, &rec, &j->info, &j->err);

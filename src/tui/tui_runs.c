@@ -10,7 +10,7 @@ tui_run *tui_run_new(tui_run_kind kind, const bl_model *m) {
   if (!r) return NULL;
   r->kind = kind;
   r->complete = 1;
-  r->L = m->bridge.L;
+  r->L = bl_model_deck_length(m); /* a chain: the whole deck */
   for (const bl_param *p = bl_params(); p->path && r->nsnap < TUI_SNAP_MAX; p++) {
     r->snap_path[r->nsnap] = p->path;
     tui_value_display(m, p, r->snap_val[r->nsnap], TUI_SNAP_LEN);

@@ -253,7 +253,8 @@ static int run_history(tui_worker *w, const bl_model *m, bl_error *err) {
   bl_history h;
   bl_history_init(&h);
   int rc = 0;
-  double x[3] = {0, 0.5 * m->bridge.L, m->bridge.L};
+  const double Ld = bl_model_deck_length(m); /* a chain: the whole deck */
+  double x[3] = {0, 0.5 * Ld, Ld};
   tui_run *r = tui_run_new(TUI_RUN_HISTORY, m);
   if (!r) return bl_error_set(err, BL_ENOMEM, "out of memory for a crossing");
   r->speed = m->study.speed;
@@ -275,7 +276,7 @@ static int run_history(tui_worker *w, const bl_model *m, bl_error *err) {
   if (rc) goto out;
   rc = bl_solver_run(s, m->study.speed, &o, &rec, &ri, err);
   if (rc) goto out;
-  rc = bl_history_peaks(&h, m->bridge.L, cutoff, &r->peaks);
+  rc = bl_history_peaks(&h, Ld, cutoff, &r->peaks);
   if (rc) {
     bl_error_set(err, rc, "peak evaluation of the crossing at %g m/s failed", m->study.speed);
     goto out;

@@ -7,6 +7,7 @@
  *   cob wb'^2/2 dissipation; lumped m_b, k_b, c_b at the bridge ends.
  * Taking the energy form (not eq. 12 as printed) keeps the lever term of the
  * shear traction at a soil-supported end (share/doc/model.md). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "modal.h"
@@ -38,7 +39,7 @@ static const double G3W[3] = {0.5555555555555556, 0.8888888888888888, 0.55555555
 void bl_modal_quadrature(const bl_model *m, const bl_modal_base *b, bl_quad_fn fn, void *ctx) {
   int nb = b->nb; /* <= BL_MODAL_NB_MAX (bl_modal_base_new) */
   double B[3 * BL_MODAL_NB_MAX] = {0}, R[3 * BL_MODAL_NB_MAX] = {0};
-  double Lb = m->bridge.L;
+  double Lb = bl_model_deck_length(m); /* a chain: the whole deck (the Psi mesh has nodes at every support) */
   if (b->psi) {
     const bl_rail_psi *p = b->psi;
     /* Psi decays like exp(-beta |x|) away from the bridge: beyond 16/beta the
@@ -58,6 +59,24 @@ void bl_modal_quadrature(const bl_model *m, const bl_modal_base *b, bl_quad_fn f
         fn(ctx, x, w, onb, B, R);
       }
     }
+  } else if (m->deck.n >= 1) {
+    /* a chain (bridge-only model): elements in each span, so that no Gauss
+     * point straddles a support, where phi' has a kink at a joint */
+    const int ntot = 400 + 40 * nb;
+    double x0 = 0.0;
+    for (int s = 0; s < m->deck.n; s++) {
+      const double Ls = m->deck.span[s].L;
+      const int nel = (int)ceil(ntot * Ls / Lb);
+      for (int e = 0; e < nel; e++) {
+        double xa = x0 + Ls * e / nel, h = Ls / nel;
+        for (int g = 0; g < 3; g++) {
+          double x = xa + 0.5 * h * (1 + G3X[g]), w = 0.5 * h * G3W[g];
+          for (int md = 0; md < nb; md++) bl_bridge_mode_eval(b->bm, md, x, &B[md], &B[nb + md], &B[2 * nb + md]);
+          fn(ctx, x, w, 1, B, R);
+        }
+      }
+      x0 += Ls;
+    }
   } else {
     int nel = 400 + 40 * nb;
     for (int e = 0; e < nel; e++) {
@@ -76,21 +95,26 @@ typedef struct blk_ctx {
   int nb, rail;
   double *M, *C, *K;
   double rhoAb, rhoAr;
+  double EIb;
 } blk_ctx;
 
 static void blk_point(void *vp, double x, double w, int onb, const double *B, const double *R) {
-  (void)x;
   blk_ctx *c = vp;
   const bl_model *m = c->m;
   int nb = c->nb;
+  double EIb = c->EIb, rhoAb = c->rhoAb;
+  if (onb && m->deck.n >= 1) { /* a chain: the span under x (a Gauss point, never on a support) */
+    const bl_span *sp = &m->deck.span[bl_deck_span_at(&m->deck, x)];
+    EIb = sp->EI, rhoAb = sp->rhoA - m->rail.sleeper_mass;
+  }
   double kz = m->ballast.kz, cz = m->ballast.cz, kx = m->ballast.kx, cx = m->ballast.cx;
   double rb = m->ballast.rb, rr = m->ballast.rr;
   for (int i = 0; i < nb; i++)
     for (int j = 0; j < nb; j++) {
       double mm = 0, cc = 0, kk = 0;
       if (onb) {
-        mm += c->rhoAb * B[i] * B[j];
-        kk += m->bridge.EI * B[2 * nb + i] * B[2 * nb + j];
+        mm += rhoAb * B[i] * B[j];
+        kk += EIb * B[2 * nb + i] * B[2 * nb + j];
         cc += m->ballast.cob * B[i] * B[j];
       }
       if (c->rail) {
@@ -114,7 +138,7 @@ void bl_modal_bridge_blocks(const bl_model *m, const bl_modal_base *b, int with_
                             double *K) {
   int nb = b->nb;
   memset(M, 0, sizeof(double) * nb * nb), memset(C, 0, sizeof(double) * nb * nb), memset(K, 0, sizeof(double) * nb * nb);
-  blk_ctx c = {m, nb, with_rail, M, C, K, bl_model_bridge_rhoA(m), bl_model_rail_rhoA(m)};
+  blk_ctx c = {m, nb, with_rail, M, C, K, bl_model_bridge_rhoA(m), bl_model_rail_rhoA(m), m->bridge.EI};
   bl_modal_quadrature(m, b, blk_point, &c);
   const bl_bridge_modes *bm = b->bm;
   if (bm->soil) {
@@ -131,5 +155,7 @@ void bl_modal_bridge_blocks(const bl_model *m, const bl_modal_base *b, int with_
     }
   }
   /* structural damping: 2 zeta omega_m M_m on each bridge mode (Sect. 5.4) */
-  for (int i = 0; i < nb; i++) C[i * nb + i] += 2.0 * m->bridge.zeta * bm->omega[i] * bm->mass[i];
+  /* (a chain: each mode its energy-weighted span zeta, bridge.h) */
+  for (int i = 0; i < nb; i++)
+    C[i * nb + i] += 2.0 * (bm->chain ? bm->zeta[i] : m->bridge.zeta) * bm->omega[i] * bm->mass[i];
 }

@@ -28,6 +28,8 @@ typedef struct bl_solver_ops {
   /* Optional: the warnings (suspicious but legal values) of a model this
    * solver is to run, appended to warn (bl_warn_append); NULL: none. */
   void (*warn)(const bl_model *m, char *warn, size_t len);
+  /* 1: the solver takes a deck layout (bridge.spans); 0: refused. */
+  int takes_chain;
 } bl_solver_ops;
 
 struct bl_solver {

@@ -4,11 +4,11 @@
 -- two (issue 22; keys in share/doc/model-files.md, mechanics in
 -- share/doc/model.md "Multi-span decks").  The track, ballast, train and
 -- study are those of paper-application (ICE 3, 0.8125 % damping).
--- So far only the chain's modes (`ballast info three-span-chain`) and the
--- bridge-only moving-load model take a chain; Approach 1, Approach 2, the
--- FE reference, the bridge-only time integration, `ballast modes` and
--- `ballast check` refuse it with a message (the track coupling of the
--- chain is not implemented yet).
+-- Every solver takes the chain (Approach 1, Approach 2 and the FE
+-- reference with the track over all decks, the bridge-only models), and
+-- `ballast info` and `ballast modes` show its modes; `ballast check`
+-- refuses it with a message (not implemented for a chain yet).  Approach 1 keeps the rail-mode density of the single span
+-- with Nr = 150 on this 112.5 m rail (model.md "Multi-span decks").
 return {
   bridge = {
     L = 17.5, EI = 1.356e10, rhoA = 7830,   -- Table 1 (the single-span values; every span inherits them)

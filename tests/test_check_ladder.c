@@ -229,6 +229,102 @@ static void test_kx_rule(void **st) {
   bl_train_free(&t);
 }
 
+/* bl_solver_set_ballast_x: a prepared Approach 2 solver changed in place to
+ * (kx, cx) runs bit for bit like a solver prepared with them (the spectrum
+ * rows compared with memcmp), and back again like the original; bad values
+ * and solvers without the operation are refused and leave the solver as it
+ * was; the kx rule's result does not depend on the number of threads. */
+static void spectrum_of(const bl_solver *s, const double *v, int n, bl_spectrum *sp) {
+  bl_spectrum_opts so = {.npoints = 21, .threads = 1};
+  bl_error e;
+  if (bl_spectrum_run(s, v, n, &so, sp, &e)) fail_msg("%s", e.msg);
+}
+
+static void same_rows(const bl_spectrum *a, const bl_spectrum *b) {
+  assert_int_equal(a->n, b->n);
+  for (int i = 0; i < a->n; i++) assert_memory_equal(&a->rows[i], &b->rows[i], sizeof a->rows[i]);
+}
+
+static void test_ballast_x(void **st) {
+  (void)st;
+  bl_train t;
+  loads_train(&t, "short", 1.0);
+  bl_model m;
+  paper_model(&m, &t);
+  double v[3] = {50, 70, 90};
+  bl_error e;
+  bl_solver *s = NULL, *f = NULL;
+  assert_int_equal(bl_solver_new_approach(&m, BL_APPROACH_2, &s, &e), 0);
+  assert_true(bl_solver_has_ballast_x(s));
+  bl_spectrum s0, s1, f1, back;
+  spectrum_of(s, v, 3, &s0);
+  assert_int_equal(bl_solver_set_ballast_x(s, 20e6, 80e3, &e), 0);
+  assert_true(bl_solver_model(s)->ballast.kx == 20e6 && bl_solver_model(s)->ballast.cx == 80e3);
+  spectrum_of(s, v, 3, &s1);
+  bl_model mf;
+  assert_int_equal(bl_model_copy(&mf, &m, &e), 0);
+  mf.ballast.kx = 20e6, mf.ballast.cx = 80e3;
+  assert_int_equal(bl_solver_new_approach(&mf, BL_APPROACH_2, &f, &e), 0);
+  spectrum_of(f, v, 3, &f1);
+  same_rows(&s1, &f1);
+  /* the change is not empty: kx moves the response (the test could fail) */
+  assert_true(fabs(s1.rows[2].a.value / s0.rows[2].a.value - 1) > 1e-3);
+  print_message("in place: v = 90 m/s a = %.6f m/s2 at the model's kx, %.6f at 20e6 N/m2 (fresh: %.6f)\n",
+                s0.rows[2].a.value, s1.rows[2].a.value, f1.rows[2].a.value);
+  /* bad values: refused, naming the parameter; the solver keeps 20e6 */
+  assert_int_equal(bl_solver_set_ballast_x(s, -1, 80e3, &e), BL_EINVAL);
+  assert_non_null(strstr(e.msg, "ballast.kx"));
+  assert_int_equal(bl_solver_set_ballast_x(s, 20e6, NAN, &e), BL_EINVAL);
+  assert_true(bl_solver_model(s)->ballast.kx == 20e6 && bl_solver_model(s)->ballast.cx == 80e3);
+  bl_spectrum_free(&s1);
+  spectrum_of(s, v, 3, &s1);
+  same_rows(&s1, &f1);
+  /* and back to the model's values: the original runs */
+  assert_int_equal(bl_solver_set_ballast_x(s, m.ballast.kx, m.ballast.cx, &e), 0);
+  spectrum_of(s, v, 3, &back);
+  same_rows(&back, &s0);
+  /* a reseeded solver shares its set-up: refused */
+  bl_solver *rs = NULL;
+  assert_int_equal(bl_solver_reseed(s, 7, &rs, &e), 0);
+  assert_false(bl_solver_has_ballast_x(rs));
+  assert_int_equal(bl_solver_set_ballast_x(rs, 20e6, 80e3, &e), BL_EINVAL);
+  assert_non_null(strstr(e.msg, "reseeded"));
+  bl_solver_free(rs);
+  bl_solver_free(f);
+  /* Approach 1 has no in-place change: refused with the solver's name */
+  assert_int_equal(bl_solver_new_approach(&m, BL_APPROACH_1, &f, &e), 0);
+  assert_false(bl_solver_has_ballast_x(f));
+  assert_int_equal(bl_solver_set_ballast_x(f, 20e6, 80e3, &e), BL_EINVAL);
+  assert_non_null(strstr(e.msg, "approach1"));
+  bl_solver_free(f);
+  bl_solver_free(s);
+  bl_spectrum_free(&s0), bl_spectrum_free(&s1), bl_spectrum_free(&f1), bl_spectrum_free(&back);
+  /* the kx rule over two blocks of speeds: the same with 1 and 2 threads */
+  bl_kx_rule r;
+  table_rule(&r, &m, 0);
+  double vs[BL_KX_RULE_BLOCK + 3];
+  int n = BL_KX_RULE_BLOCK + 3;
+  for (int i = 0; i < n; i++) vs[i] = 80 + i;
+  bl_spectrum k1, k2;
+  bl_kx_speeds q1, q2;
+  bl_spectrum_opts o1 = {.npoints = 21, .threads = 1}, o2 = {.npoints = 21, .threads = 2};
+  if (bl_spectrum_run_kx(&m, BL_APPROACH_2, &r, vs, n, &o1, NULL, &k1, &q1, &e)) fail_msg("%s", e.msg);
+  if (bl_spectrum_run_kx(&m, BL_APPROACH_2, &r, vs, n, &o2, NULL, &k2, &q2, &e)) fail_msg("%s", e.msg);
+  same_rows(&k1, &k2);
+  int runs = 0;
+  for (int i = 0; i < n; i++) {
+    assert_true(q1.kx[i] == q2.kx[i] && q1.iter[i] == q2.iter[i] && q1.converged[i]);
+    runs += q1.iter[i];
+  }
+  print_message("kx rule over %d speeds: %d runs beyond the start (%.2f per speed)\n", n, runs, (double)runs / n);
+  bl_spectrum_free(&k1), bl_spectrum_free(&k2);
+  bl_kx_speeds_free(&q1), bl_kx_speeds_free(&q2);
+  bl_kx_rule_free(&r);
+  bl_model_free(&mf);
+  bl_model_free(&m);
+  bl_train_free(&t);
+}
+
 /* rung 4 (kx per speed, started from rung 3's deflections) equals a separate
  * check with the kx rule; rung 5 stays rung 3 + delta zeta */
 static void test_ladder_kx(void **st) {
@@ -333,7 +429,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_seeds_needed), cmocka_unit_test(test_options), cmocka_unit_test(test_plugin_table),
       cmocka_unit_test(test_kx_rule),      cmocka_unit_test(test_ladder),
-      cmocka_unit_test(test_ladder_kx),
+      cmocka_unit_test(test_ladder_kx),    cmocka_unit_test(test_ballast_x),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

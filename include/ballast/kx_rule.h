@@ -15,6 +15,15 @@
  * kx_{k+1} = R(w_k) and a run at kx_{k+1}, until |kx_{k+1} - kx_k| / kx_k <
  * BL_KX_RULE_TOL, at most BL_KX_RULE_MAXIT runs; the result of a speed is the
  * run at kx_k (the kx consistent with its own deflection to the tolerance).
+ * The speeds are taken in blocks of BL_KX_RULE_BLOCK consecutive entries of
+ * the speed list; inside a block they run in order and, unless the model's
+ * kx already holds (no run), the first run of a speed is at the kx the
+ * speed before it converged to instead of R(w_0) (neighbouring speeds have
+ * nearly the same kx, so one run usually meets the tolerance).  The blocks
+ * depend on the speed list only, so the result does not depend on the
+ * number of threads; a speed's kx depends on its block's earlier speeds
+ * within the tolerance.  Each block prepares one solver and changes its kx,
+ * cx in place (bl_solver_set_ballast_x) where the solver provides it.
  * w_b0 is the largest deflection over the output points (the midspan
  * deflection of the first-mode-dominated response; it is the midspan value
  * whenever the maximum lies at x = L/2).
@@ -29,6 +38,7 @@
 
 #define BL_KX_RULE_TOL 1e-3  /* |dkx| / kx at which the iteration stops */
 #define BL_KX_RULE_MAXIT 8   /* at most this many runs per speed beyond the first */
+#define BL_KX_RULE_BLOCK 8   /* consecutive speeds run in order, each started from the one before */
 
 typedef struct bl_kx_rule {
   char name[64];   /* the regression plugin */

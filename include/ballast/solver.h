@@ -69,6 +69,19 @@ int bl_solver_new_approach(const bl_model *m, bl_approach a, bl_solver **out, bl
  * shapes, tables) is shared with base, which must outlive it.  Its runs give
  * the same results as a solver prepared from scratch with that seed. */
 int bl_solver_reseed(const bl_solver *base, uint64_t seed, bl_solver **out, bl_error *err);
+/* The one change a prepared solver takes: the longitudinal ballast
+ * stiffness kx [N/m^2] and damping cx [N s/m^2] (amplitude-dependent ballast,
+ * kx_rule.h).  Only what depends on them is rebuilt (Approach 2: the rail
+ * shapes Psi of eq. (26), the bridge-mode blocks, the SDOF diagonal and the
+ * border tables; the bridge modes are kept), so its runs equal bit for bit
+ * those of a solver prepared from the model with these values.  It changes
+ * s: never while s runs (each thread updates its own solver), and not on a
+ * reseeded solver, whose set-up belongs to its base.  The values are checked
+ * as a prepared model's would be; on any error s is unchanged.  BL_EINVAL
+ * when the solver does not provide it (bl_solver_has_ballast_x: Approach 1,
+ * the FE reference and the bridge-only model; prepare a new solver). */
+int bl_solver_set_ballast_x(bl_solver *s, double kx, double cx, bl_error *err);
+int bl_solver_has_ballast_x(const bl_solver *s);
 int bl_solver_run(const bl_solver *s, double speed_mps, const bl_run_opts *opt,
                   const bl_recorder *rec, bl_run_info *info, bl_error *err);
 const char *bl_solver_name(const bl_solver *s);

@@ -190,4 +190,4 @@ static int a1_speed_error(const bl_solver *s, double v, bl_error *err) {
 }
 
 const bl_solver_ops bl_approach1_ops = {"approach1", a1_prepare,   a1_run,        a1_destroy,
-                                        a1_structure, a1_max_speed, a1_speed_error};
+                                        a1_structure, a1_max_speed, a1_speed_error, NULL};

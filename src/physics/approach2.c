@@ -151,6 +151,16 @@ static int border_tabulate(const bl_model *m, const bl_modal_base *b, a2 *p, bl_
   return 0;
 }
 
+/* The SDOF diagonal (eqs. B11-B12) and the bridge-mode blocks: both depend on
+ * kx and cx (through Psi of eq. (26) as well). */
+static void a2_blocks(const bl_model *m, a2 *p, int na) {
+  bl_structure *st = &p->st;
+  bl_modal_bridge_blocks(m, &p->base, 1, st->M.Q, st->C.Q, st->K.Q);
+  double Mr, Cr, Kr;
+  bl_rail_sdof(m, &Mr, &Cr, &Kr);
+  for (int k = 0; k < na; k++) st->M.D[k] = Mr, st->C.D[k] = Cr, st->K.D[k] = Kr;
+}
+
 static int a2_prepare(bl_solver *s, bl_error *err) {
   const bl_model *m = &s->model;
   a2 *p = calloc(1, sizeof *p);
@@ -166,11 +176,34 @@ static int a2_prepare(bl_solver *s, bl_error *err) {
   st->sparse_d = 1;
   if (bl_arrow_alloc(&st->M, nb, na) || bl_arrow_alloc(&st->C, nb, na) || bl_arrow_alloc(&st->K, nb, na))
     return bl_error_set(err, BL_ENOMEM, "out of memory (Approach 2 matrices)");
-  bl_modal_bridge_blocks(m, &p->base, 1, st->M.Q, st->C.Q, st->K.Q);
-  double Mr, Cr, Kr;
-  bl_rail_sdof(m, &Mr, &Cr, &Kr);
-  for (int k = 0; k < na; k++) st->M.D[k] = Mr, st->C.D[k] = Cr, st->K.D[k] = Kr;
+  a2_blocks(m, p, na);
   return border_tabulate(m, &p->base, p, err);
+}
+
+/* s->model.ballast.kx, cx changed (bl_solver_set_ballast_x): rebuild what
+ * depends on them - the rail shapes Psi (eq. 26: kx enters its operator and
+ * its right side, so Psi is not linear in kx), the blocks, the SDOF diagonal
+ * and the border tables - with the same functions as a2_prepare on the same
+ * inputs; the bridge modes (which do not depend on the ballast's longitudinal
+ * terms) are kept.  On failure the old state is restored. */
+static int a2_set_ballast_x(bl_solver *s, bl_error *err) {
+  const bl_model *m = &s->model;
+  a2 *p = s->impl;
+  bl_rail_psi *old_psi = p->base.psi, *psi = NULL;
+  int rc = bl_rail_psi_new(m, p->base.bm, 0.01, &psi, err);
+  if (rc) return rc;
+  double *old_tab = p->tab;
+  p->base.psi = psi, p->tab = NULL;
+  if ((rc = border_tabulate(m, &p->base, p, err))) {
+    free(p->tab);
+    bl_rail_psi_free(psi);
+    p->base.psi = old_psi, p->tab = old_tab;
+    return rc;
+  }
+  bl_rail_psi_free(old_psi);
+  free(old_tab);
+  a2_blocks(m, p, s->axles.n);
+  return 0;
 }
 
 static int a2_run(const bl_solver *s, double v, const bl_run_opts *opt, const bl_recorder *rec, bl_run_info *info,
@@ -190,4 +223,5 @@ static void a2_destroy(bl_solver *s) {
 
 static const bl_structure *a2_structure(const bl_solver *s) { return &((const a2 *)s->impl)->st; }
 
-const bl_solver_ops bl_approach2_ops = {"approach2", a2_prepare, a2_run, a2_destroy, a2_structure, NULL, NULL};
+const bl_solver_ops bl_approach2_ops = {"approach2", a2_prepare, a2_run,  a2_destroy,
+                                        a2_structure, NULL,       NULL,    a2_set_ballast_x};

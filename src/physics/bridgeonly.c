@@ -52,4 +52,4 @@ static void bo_destroy(bl_solver *s) {
 
 static const bl_structure *bo_structure(const bl_solver *s) { return &((const bo *)s->impl)->st; }
 
-const bl_solver_ops bl_bridge_ops = {"bridge", bo_prepare, bo_run, bo_destroy, bo_structure, NULL, NULL};
+const bl_solver_ops bl_bridge_ops = {"bridge", bo_prepare, bo_run, bo_destroy, bo_structure, NULL, NULL, NULL};

@@ -638,4 +638,4 @@ static int fe_speed_error(const bl_solver *s, double v, bl_error *err) {
                       v, p->dt, v * p->dt, h, vmax, 0.125 * h / v);
 }
 
-const bl_solver_ops bl_fe_ops = {"fe", fe_prepare, fe_run, fe_destroy, NULL, fe_max_speed, fe_speed_error};
+const bl_solver_ops bl_fe_ops = {"fe", fe_prepare, fe_run, fe_destroy, NULL, fe_max_speed, fe_speed_error, NULL};

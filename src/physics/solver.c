@@ -140,6 +140,23 @@ fail:
   return rc;
 }
 
+int bl_solver_has_ballast_x(const bl_solver *s) { return s->ops->set_ballast_x && !s->impl_shared; }
+
+int bl_solver_set_ballast_x(bl_solver *s, double kx, double cx, bl_error *err) {
+  if (!s->ops->set_ballast_x)
+    return bl_error_set(err, BL_EINVAL, "ballast.kx, ballast.cx: the %s solver cannot change them in place; "
+                        "prepare a new solver", s->ops->name);
+  if (s->impl_shared)
+    return bl_error_set(err, BL_EINVAL, "ballast.kx, ballast.cx: a reseeded solver shares its set-up with its base "
+                        "and cannot change them in place; prepare a new solver");
+  double kx0 = s->model.ballast.kx, cx0 = s->model.ballast.cx;
+  s->model.ballast.kx = kx, s->model.ballast.cx = cx;
+  int rc = bl_solver_check_model(&s->model, err);
+  if (!rc) rc = s->ops->set_ballast_x(s, err);
+  if (rc) s->model.ballast.kx = kx0, s->model.ballast.cx = cx0;
+  return rc;
+}
+
 const char *bl_solver_name(const bl_solver *s) { return s->ops->name; }
 const bl_model *bl_solver_model(const bl_solver *s) { return &s->model; }
 

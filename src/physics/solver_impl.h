@@ -25,6 +25,10 @@ typedef struct bl_solver_ops {
   double (*max_speed)(const struct bl_solver *s);
   /* The error for a speed above max_speed (names the limit and the remedy). */
   int (*speed_error)(const struct bl_solver *s, double v, bl_error *err);
+  /* s->model.ballast.kx and cx were changed: rebuild what depends on them so
+   * that runs equal those of a solver prepared with them; on failure s is as
+   * before.  NULL: not provided (bl_solver_set_ballast_x refuses). */
+  int (*set_ballast_x)(struct bl_solver *s, bl_error *err);
 } bl_solver_ops;
 
 struct bl_solver {

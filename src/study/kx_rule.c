@@ -56,22 +56,30 @@ void bl_kx_speeds_free(bl_kx_speeds *k) {
   memset(k, 0, sizeof *k);
 }
 
-/* One speed on a copy of the model with the given kx, cx: the row. */
-static int run_one(bl_model *mk, bl_approach a, double kx, double cx, double v, const bl_spectrum_opts *o,
-                   bl_spectrum_row *row, bl_error *err) {
-  mk->ballast.kx = kx;
-  if (isfinite(cx)) mk->ballast.cx = cx;
-  bl_solver *s = NULL;
-  int rc = bl_solver_new_approach(mk, a, &s, err);
+/* One speed with kx, cx (cx NAN: the model's): the row.  *s is the block's
+ * solver: prepared on first use, then changed in place
+ * (bl_solver_set_ballast_x, which gives the runs of a solver prepared with
+ * these values bit for bit) when the solver provides it, else prepared anew. */
+static int run_one(bl_model *mk, bl_approach a, bl_solver **s, double kx, double cx, double v,
+                   const bl_spectrum_opts *o, bl_spectrum_row *row, bl_error *err) {
+  if (!isfinite(cx)) cx = mk->ballast.cx;
+  int rc = 0;
+  if (*s && bl_solver_has_ballast_x(*s)) {
+    rc = bl_solver_set_ballast_x(*s, kx, cx, err);
+  } else {
+    bl_solver_free(*s);
+    *s = NULL;
+    mk->ballast.kx = kx, mk->ballast.cx = cx;
+    rc = bl_solver_new_approach(mk, a, s, err);
+  }
   if (rc) return rc;
   bl_spectrum_opts so = *o;
   so.threads = 1, so.progress = NULL, so.progress_ctx = NULL;
   bl_spectrum sp;
-  rc = bl_spectrum_run(s, &v, 1, &so, &sp, err);
+  rc = bl_spectrum_run(*s, &v, 1, &so, &sp, err);
   if (!rc && sp.n == 1 && sp.rows[0].done) *row = sp.rows[0];
   else if (!rc) rc = bl_error_set(err, BL_ECANCEL, "cancelled");
   bl_spectrum_free(&sp);
-  bl_solver_free(s);
   return rc;
 }
 
@@ -119,47 +127,68 @@ int bl_spectrum_run_kx(const bl_model *m, bl_approach a, const bl_kx_rule *r, co
   k->n = n;
   for (int i = 0; i < n; i++) out->rows[i].v = speeds[i], k->kx[i] = k->cx[i] = NAN;
   int threads = oo.threads > 0 ? oo.threads : omp_get_max_threads(), first_rc = 0, ndone = 0;
+  int nblocks = (n + BL_KX_RULE_BLOCK - 1) / BL_KX_RULE_BLOCK;
   bl_error first_err;
   bl_error_clear(&first_err);
+  /* blocks of BL_KX_RULE_BLOCK consecutive speeds, fixed by the speed list
+   * alone: within a block the speeds run in order, each starting from the
+   * kx its predecessor converged to, so the result does not depend on the
+   * number of threads */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int i = 0; i < n; i++) {
-    int stop;
-#pragma omp atomic read
-    stop = first_rc;
-    if (stop || (oo.cancel && *oo.cancel) || !start->rows[i].done) continue;
+  for (int b = 0; b < nblocks; b++) {
     bl_error e;
     bl_error_clear(&e);
-    bl_spectrum_row row = start->rows[i];
-    double kx = m->ballast.kx, cx = r->cx ? m->ballast.cx : NAN;
-    int it = 0, conv = 0, rci = 0;
     bl_model mk;
     memset(&mk, 0, sizeof mk);
-    rci = bl_model_copy(&mk, m, &e);
-    while (!rci) {
-      double kn, cn;
-      if ((rci = bl_kx_rule_eval(r, row.w.value, &kn, &cn, &e))) break;
-      if (fabs(kn - kx) < BL_KX_RULE_TOL * fabs(kx)) {
-        conv = 1;
-        break;
+    int rcb = bl_model_copy(&mk, m, &e), have_prev = 0;
+    double kx_prev = NAN, cx_prev = NAN;
+    bl_solver *s = NULL;
+    for (int i = b * BL_KX_RULE_BLOCK; i < n && i < (b + 1) * BL_KX_RULE_BLOCK; i++) {
+      int stop;
+#pragma omp atomic read
+      stop = first_rc;
+      if (rcb || stop || (oo.cancel && *oo.cancel)) break;
+      if (!start->rows[i].done) {
+        have_prev = 0;
+        continue;
       }
-      if (it == BL_KX_RULE_MAXIT) break;
-      kx = kn, cx = cn, it++;
-      rci = run_one(&mk, a, kx, cx, speeds[i], &oo, &row, &e);
-    }
-    bl_model_free(&mk);
-    if (rci) bl_error_prefix(&e, "v = %g m/s: ", speeds[i]);
+      bl_spectrum_row row = start->rows[i];
+      double kx = m->ballast.kx, cx = r->cx ? m->ballast.cx : NAN;
+      int it = 0, conv = 0, rci = 0;
+      while (!rci) {
+        double kn, cn;
+        if ((rci = bl_kx_rule_eval(r, row.w.value, &kn, &cn, &e))) break;
+        if (fabs(kn - kx) < BL_KX_RULE_TOL * fabs(kx)) {
+          conv = 1;
+          break;
+        }
+        if (it == BL_KX_RULE_MAXIT) break;
+        if (it == 0 && have_prev && kx_prev != kx) kn = kx_prev, cn = cx_prev; /* the neighbour's kx: usually within the tolerance */
+        kx = kn, cx = cn, it++;
+        rci = run_one(&mk, a, &s, kx, cx, speeds[i], &oo, &row, &e);
+      }
+      if (rci) bl_error_prefix(&e, "v = %g m/s: ", speeds[i]);
+      have_prev = !rci, kx_prev = kx, cx_prev = cx;
 #pragma omp critical(bl_kx_rule)
-    {
-      if (!rci) {
-        out->rows[i] = row;
-        k->kx[i] = kx, k->cx[i] = cx, k->iter[i] = it, k->converged[i] = conv;
-        k->nconverged += conv;
-        ndone++;
-        if (oo.progress) oo.progress(oo.progress_ctx, ndone, n);
-      } else if (!first_rc) {
-        first_rc = rci, first_err = e;
+      {
+        if (!rci) {
+          out->rows[i] = row;
+          k->kx[i] = kx, k->cx[i] = cx, k->iter[i] = it, k->converged[i] = conv;
+          k->nconverged += conv;
+          ndone++;
+          if (oo.progress) oo.progress(oo.progress_ctx, ndone, n);
+        } else if (!first_rc) {
+          first_rc = rci, first_err = e;
+        }
       }
+      if (rci) break;
     }
+    if (rcb) {
+#pragma omp critical(bl_kx_rule)
+      if (!first_rc) first_rc = rcb, first_err = e;
+    }
+    bl_solver_free(s);
+    bl_model_free(&mk);
   }
   out->ndone = ndone;
   bl_spectrum_free(&own);

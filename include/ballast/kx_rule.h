@@ -38,6 +38,7 @@
 
 #define BL_KX_RULE_TOL 1e-3  /* |dkx| / kx at which the iteration stops */
 #define BL_KX_RULE_MAXIT 8   /* at most this many runs per speed beyond the first */
+#define BL_KX_RULE_SLOPE_MIN 0.1 /* secant steps only for slopes -10 < dF/dkx < -0.1 */
 #define BL_KX_RULE_BLOCK 8   /* consecutive speeds run in order, each started from the one before */
 
 typedef struct bl_kx_rule {

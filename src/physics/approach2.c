@@ -25,6 +25,11 @@ typedef struct a2 {
   int ngrid;
   double x0, hx, ihx;
   double *tab;      /* ngrid x 3 x nb: M, C, K border columns */
+  /* what the table takes that does not depend on kx, cx (border_setup) */
+  int R, j0, np;    /* phi* reach in panels, first panel, panels */
+  double *Fb;       /* np x 4 x 2 x nb: phi, phi' at the Gauss points */
+  double *Ks;       /* 2R x 4 x 3: phi*, phi*', phi*'' at the panel offsets */
+  double *T13;      /* ngrid x 2 x nb: T2, T4 of the header (int phi phi*, int phi' phi*') */
 } a2;
 
 /* nb a compile-time constant for the default N_b = 6 (a2_border) */
@@ -90,64 +95,98 @@ static int a2_contact(const bl_structure *st, int k, double x, double *g, double
  * Lb a multiple of hx, so the bridge ends and every x_i are panel
  * boundaries and the kink of phi* at x_p never falls inside a panel).  The
  * integrands' factors are sampled once at 4 Gauss points per panel; phi*
- * depends only on the panel offset, so each T_i is a short correlation. */
-static int border_tabulate(const bl_model *m, const bl_modal_base *b, a2 *p, bl_error *err) {
+ * depends only on the panel offset, so each T_i is a short correlation.
+ * border_setup keeps what does not depend on kx, cx (the grid, phi and phi'
+ * at the Gauss points, the phi* kernel and T2, T4); border_tabulate adds the
+ * Psi parts (Psi depends on kx through eq. 26) and forms the table, with the
+ * same operations in the same order whether it runs once or after a change
+ * of kx, cx. */
+static const double GX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+static const double GW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+
+static int border_setup(const bl_model *m, const bl_modal_base *b, a2 *p, bl_error *err) {
   int nb = b->nb;
   double beta = bl_rail_beta(m), pad = 18.0 / beta, Lb = m->bridge.L;
   double hx = Lb / ceil(Lb / 0.1);
   double lo = fmax(-m->rail.L0, -pad), hi = fmin(Lb + m->rail.L0, Lb + pad);
   int ilo = (int)ceil(lo / hx - 1e-9), ihi = (int)floor(hi / hx + 1e-9), R = (int)ceil(10.0 / beta / hx);
   p->x0 = ilo * hx, p->hx = hx, p->ihx = 1.0 / hx, p->ngrid = ihi - ilo + 1;
-  int j0 = ilo - R, np = ihi - ilo + 2 * R, nbp = (int)lround(Lb / hx);
-  static const double GX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
-  static const double GW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
-  double *F = calloc((size_t)np * 4 * 5 * nb, sizeof(double)), *K = malloc(sizeof(double) * 2 * R * 4 * 3);
-  p->tab = malloc(sizeof(double) * 3 * nb * (size_t)p->ngrid);
-  if (!F || !K || !p->tab) {
-    free(F), free(K);
-    return bl_error_set(err, BL_ENOMEM, "out of memory (Approach 2 tables)");
-  }
-  /* F[(panel*4 + g)*5*nb + q*nb + m]: q = Psi, Psi', Psi'', phi, phi' */
+  p->R = R, p->j0 = ilo - R, p->np = ihi - ilo + 2 * R;
+  int j0 = p->j0, np = p->np, nbp = (int)lround(Lb / hx);
+  p->Fb = calloc((size_t)np * 4 * 2 * nb, sizeof(double));
+  p->Ks = malloc(sizeof(double) * 2 * R * 4 * 3);
+  p->T13 = malloc(sizeof(double) * 2 * nb * (size_t)p->ngrid);
+  if (!p->Fb || !p->Ks || !p->T13) return bl_error_set(err, BL_ENOMEM, "out of memory (Approach 2 tables)");
+  /* Fb[(panel*4 + g)*2*nb + q*nb + m]: q = phi, phi' (zero off the bridge) */
   for (int j = 0; j < np; j++) {
-    int jj = j0 + j, onb = jj >= 0 && jj < nbp;
+    int jj = j0 + j;
+    if (!(jj >= 0 && jj < nbp)) continue;
     for (int g = 0; g < 4; g++) {
-      double x = (jj + 0.5 * (1 + GX[g])) * hx, *f = F + ((size_t)j * 4 + g) * 5 * nb;
-      bl_rail_psi_eval_all(b->psi, x, f, f + nb, f + 2 * nb);
-      if (onb)
-        for (int md = 0; md < nb; md++) bl_bridge_mode_eval(b->bm, md, x, f + 3 * nb + md, f + 4 * nb + md, NULL);
+      double x = (jj + 0.5 * (1 + GX[g])) * hx, *f = p->Fb + ((size_t)j * 4 + g) * 2 * nb;
+      for (int md = 0; md < nb; md++) bl_bridge_mode_eval(b->bm, md, x, f + md, f + nb + md, NULL);
     }
   }
   for (int o = -R; o < R; o++)
     for (int g = 0; g < 4; g++) {
-      double *k = K + ((size_t)(o + R) * 4 + g) * 3;
+      double *k = p->Ks + ((size_t)(o + R) * 4 + g) * 3;
       bl_rail_phistar(beta, (o + 0.5 * (1 + GX[g])) * hx, &k[0], &k[1], &k[2]);
+    }
+  for (int i = 0; i < p->ngrid; i++) {
+    double T1[64] = {0}, T3[64] = {0};
+    int ic = i + R; /* panel index of x_i */
+    for (int o = -R; o < R; o++) {
+      int j = ic + o;
+      if (j < 0 || j >= np) continue;
+      for (int g = 0; g < 4; g++) {
+        const double *f = p->Fb + ((size_t)j * 4 + g) * 2 * nb, *k = p->Ks + ((size_t)(o + R) * 4 + g) * 3;
+        double w = 0.5 * hx * GW[g], k0 = w * k[0], k1 = w * k[1];
+        for (int md = 0; md < nb; md++) T1[md] += f[md] * k0, T3[md] += f[nb + md] * k1;
+      }
+    }
+    memcpy(p->T13 + (size_t)i * 2 * nb, T1, sizeof(double) * nb);
+    memcpy(p->T13 + (size_t)i * 2 * nb + nb, T3, sizeof(double) * nb);
+  }
+  return 0;
+}
+
+static int border_tabulate(const bl_model *m, const bl_modal_base *b, a2 *p, bl_error *err) {
+  int nb = b->nb, R = p->R, j0 = p->j0, np = p->np;
+  double hx = p->hx;
+  double *F = malloc(sizeof(double) * (size_t)np * 4 * 3 * nb);
+  p->tab = malloc(sizeof(double) * 3 * nb * (size_t)p->ngrid);
+  if (!F || !p->tab) {
+    free(F);
+    return bl_error_set(err, BL_ENOMEM, "out of memory (Approach 2 tables)");
+  }
+  /* F[(panel*4 + g)*3*nb + q*nb + m]: q = Psi, Psi', Psi'' */
+  for (int j = 0; j < np; j++)
+    for (int g = 0; g < 4; g++) {
+      double x = (j0 + j + 0.5 * (1 + GX[g])) * hx, *f = F + ((size_t)j * 4 + g) * 3 * nb;
+      bl_rail_psi_eval_all(b->psi, x, f, f + nb, f + 2 * nb);
     }
   double rr = m->ballast.rr, rb = m->ballast.rb, rho = bl_model_rail_rhoA(m);
   for (int i = 0; i < p->ngrid; i++) {
-    double T[5][64];
-    memset(T, 0, sizeof T);
+    double T0[64] = {0}, T2[64] = {0}, T4[64] = {0};
+    const double *T1 = p->T13 + (size_t)i * 2 * nb, *T3 = T1 + nb;
     int ic = i + R; /* panel index of x_i in F */
     for (int o = -R; o < R; o++) {
       int j = ic + o;
       if (j < 0 || j >= np) continue;
       for (int g = 0; g < 4; g++) {
-        const double *f = F + ((size_t)j * 4 + g) * 5 * nb, *k = K + ((size_t)(o + R) * 4 + g) * 3;
+        const double *f = F + ((size_t)j * 4 + g) * 3 * nb, *k = p->Ks + ((size_t)(o + R) * 4 + g) * 3;
         double w = 0.5 * hx * GW[g], k0 = w * k[0], k1 = w * k[1], k2 = w * k[2];
-        for (int md = 0; md < nb; md++) {
-          T[0][md] += f[md] * k0, T[2][md] += f[nb + md] * k1, T[4][md] += f[2 * nb + md] * k2;
-          T[1][md] += f[3 * nb + md] * k0, T[3][md] += f[4 * nb + md] * k1;
-        }
+        for (int md = 0; md < nb; md++) T0[md] += f[md] * k0, T2[md] += f[nb + md] * k1, T4[md] += f[2 * nb + md] * k2;
       }
     }
     double *t = p->tab + (size_t)i * 3 * nb;
     for (int md = 0; md < nb; md++) {
-      double lon = rr * rr * T[2][md] + rb * rr * T[3][md];
-      t[md] = rho * T[0][md];
-      t[nb + md] = m->ballast.cz * (T[0][md] - T[1][md]) + m->ballast.cx * lon;
-      t[2 * nb + md] = m->rail.EI * T[4][md] + m->ballast.kz * (T[0][md] - T[1][md]) + m->ballast.kx * lon;
+      double lon = rr * rr * T2[md] + rb * rr * T3[md];
+      t[md] = rho * T0[md];
+      t[nb + md] = m->ballast.cz * (T0[md] - T1[md]) + m->ballast.cx * lon;
+      t[2 * nb + md] = m->rail.EI * T4[md] + m->ballast.kz * (T0[md] - T1[md]) + m->ballast.kx * lon;
     }
   }
-  free(F), free(K);
+  free(F);
   return 0;
 }
 
@@ -177,6 +216,7 @@ static int a2_prepare(bl_solver *s, bl_error *err) {
   if (bl_arrow_alloc(&st->M, nb, na) || bl_arrow_alloc(&st->C, nb, na) || bl_arrow_alloc(&st->K, nb, na))
     return bl_error_set(err, BL_ENOMEM, "out of memory (Approach 2 matrices)");
   a2_blocks(m, p, na);
+  if ((rc = border_setup(m, &p->base, p, err))) return rc;
   return border_tabulate(m, &p->base, p, err);
 }
 
@@ -217,7 +257,7 @@ static void a2_destroy(bl_solver *s) {
   if (!p) return;
   bl_arrow_free(&p->st.M), bl_arrow_free(&p->st.C), bl_arrow_free(&p->st.K);
   bl_modal_base_free(&p->base);
-  free(p->tab);
+  free(p->tab), free(p->Fb), free(p->Ks), free(p->T13);
   free(p);
 }
 

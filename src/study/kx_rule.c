@@ -140,8 +140,8 @@ int bl_spectrum_run_kx(const bl_model *m, bl_approach a, const bl_kx_rule *r, co
     bl_error_clear(&e);
     bl_model mk;
     memset(&mk, 0, sizeof mk);
-    int rcb = bl_model_copy(&mk, m, &e), have_prev = 0;
-    double kx_prev = NAN, cx_prev = NAN;
+    int rcb = bl_model_copy(&mk, m, &e), nprev = 0;
+    double kx_prev[2] = {NAN, NAN}; /* the block's last two speeds: R(w) of their accepted runs */
     bl_solver *s = NULL;
     for (int i = b * BL_KX_RULE_BLOCK; i < n && i < (b + 1) * BL_KX_RULE_BLOCK; i++) {
       int stop;
@@ -149,26 +149,45 @@ int bl_spectrum_run_kx(const bl_model *m, bl_approach a, const bl_kx_rule *r, co
       stop = first_rc;
       if (rcb || stop || (oo.cancel && *oo.cancel)) break;
       if (!start->rows[i].done) {
-        have_prev = 0;
+        nprev = 0;
         continue;
       }
       bl_spectrum_row row = start->rows[i];
       double kx = m->ballast.kx, cx = r->cx ? m->ballast.cx : NAN;
+      double kp = NAN, Fp = NAN; /* the point before of F(kx) = R(w(kx)) - kx */
       int it = 0, conv = 0, rci = 0;
+      double kbest = NAN;
       while (!rci) {
         double kn, cn;
         if ((rci = bl_kx_rule_eval(r, row.w.value, &kn, &cn, &e))) break;
-        if (fabs(kn - kx) < BL_KX_RULE_TOL * fabs(kx)) {
-          conv = 1;
+        double F = kn - kx, dF = NAN;
+        if (isfinite(Fp) && kx != kp) dF = (F - Fp) / (kx - kp);
+        if (fabs(F) < BL_KX_RULE_TOL * fabs(kx)) {
+          conv = 1, kbest = kn; /* R(w): closer to the fixed point than kx (a contraction) */
           break;
         }
         if (it == BL_KX_RULE_MAXIT) break;
-        if (it == 0 && have_prev && kx_prev != kx) kn = kx_prev, cn = cx_prev; /* the neighbour's kx: usually within the tolerance */
-        kx = kn, cx = cn, it++;
+        /* the secant step on F (at the first run: with the slope of the
+         * speed before, when it has one); the plain fixed-point step R(w)
+         * when the slope is not that of a contraction */
+        double kx_next = kn;
+        if (isfinite(dF) && dF < -BL_KX_RULE_SLOPE_MIN && dF > -1 / BL_KX_RULE_SLOPE_MIN) {
+          double ks = kx - F / dF;
+          if (isfinite(ks) && ks > 0) kx_next = ks;
+        }
+        /* the first run: at the kx of the speeds before (extrapolated
+         * linearly from the two before, when both are in the block) */
+        if (it == 0 && nprev > 0) {
+          double ke = nprev > 1 ? 2 * kx_prev[0] - kx_prev[1] : kx_prev[0];
+          kx_next = isfinite(ke) && ke > 0 ? ke : kx_prev[0];
+        }
+        kp = kx, Fp = F;
+        kx = kx_next, cx = cn, it++;
         rci = run_one(&mk, a, &s, kx, cx, speeds[i], &oo, &row, &e);
       }
       if (rci) bl_error_prefix(&e, "v = %g m/s: ", speeds[i]);
-      have_prev = !rci, kx_prev = kx, cx_prev = cx;
+      if (!rci && conv) kx_prev[1] = kx_prev[0], kx_prev[0] = kbest, nprev = nprev < 2 ? nprev + 1 : 2;
+      else nprev = 0;
 #pragma omp critical(bl_kx_rule)
       {
         if (!rci) {

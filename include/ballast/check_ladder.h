@@ -62,6 +62,9 @@ typedef struct bl_check_ladder {
 int bl_check_ladder_run(const bl_model *m, const bl_train *trains, int ntrains, const bl_check_opts *o,
                         bl_check_ladder *out, bl_error *err);
 void bl_check_ladder_free(bl_check_ladder *l);
+/* The rung a rung's "change from the rung before" refers to: the applying
+ * rung below k (rungs 5 and 6 refer to rung 3); -1 for rung 0. */
+int bl_check_ladder_prev(const bl_check_ladder *l, int k);
 
 /* The bridge-only zeta (o's other options, no delta zeta) whose envelope is
  * a_target, by bracketing root finding; known[0..nknown) are (zeta, envelope)

@@ -11,12 +11,7 @@
 
 static double pct_change(double a, double ref) { return 100 * (a / ref - 1); }
 
-/* the rung before k that applies (-1 for rung 0) */
-static int prev_rung(const bl_check_ladder *l, int k) {
-  int p = k == 5 || k == 6 ? 3 : k - 1;
-  while (p >= 0 && !l->rungs[p].applies) p--;
-  return p;
-}
+static int prev_rung(const bl_check_ladder *l, int k) { return bl_check_ladder_prev(l, k); }
 
 static double rung_zeta(const bl_check_ladder *l, int k) { return l->rungs[k].res.zeta_bridge; }
 
@@ -116,7 +111,7 @@ int bl_md_check_ladder(FILE *f, const char *dir, const char *model_name, const b
     if (!g->applies || !g->computed) continue;
     const bl_check_result *r = &g->res;
     int p = prev_rung(l, k);
-    char vs[24] = "", v0[24] = "";
+    char vs[400] = "", v0[24] = ""; /* %+.1f of any double fits */
     if (p >= 0) snprintf(vs, sizeof vs, "%+.1f %% (rung %d)", pct_change(r->a_env, l->rungs[p].res.a_env), p);
     if (k) snprintf(v0, sizeof v0, "%+.1f %%", pct_change(r->a_env, r0->a_env));
     fprintf(f, "| %d | %s%s | %.4f | %.4f | %.3f | %s | %.1f | %s | %s |\n", k, g->model,

@@ -19,6 +19,12 @@ void bl_check_ladder_free(bl_check_ladder *l) {
   memset(l, 0, sizeof *l);
 }
 
+int bl_check_ladder_prev(const bl_check_ladder *l, int k) {
+  int p = k == 5 || k == 6 ? 3 : k - 1;
+  while (p >= 0 && !l->rungs[p].applies) p--;
+  return p;
+}
+
 static void note_add(bl_check_ladder *l, const char *s) {
   size_t n = strlen(l->note);
   if (n + 3 >= sizeof l->note) return;

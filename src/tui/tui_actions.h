@@ -28,6 +28,10 @@ int tui_cycle_plugin(tui_app *a, const bl_param *p, int dir);
 void tui_run_check(tui_app *a);
 void tui_check_prompt_done(tui_app *a, const char *text);
 int tui_check_tick(tui_app *a);
+/* L in the check's panel: the ladder of the same check as a worker job;
+ * tui_check_ladder_collect shows its rung table when it has finished. */
+void tui_check_ladder_start(tui_app *a);
+void tui_check_ladder_collect(tui_app *a);
 int tui_export_png(tui_app *a, const char *path, bl_error *err);
 int tui_export_csv(tui_app *a, const char *path, bl_error *err);
 

@@ -27,7 +27,9 @@ typedef enum {
   TUI_A_CHAR, TUI_A_BACKSPACE, TUI_A_DELETE, TUI_A_LEFT, TUI_A_RIGHT, TUI_A_HOME, TUI_A_END, TUI_A_ENTER,
   TUI_A_LINE_UNDO, TUI_A_LINE_CLEAR,
   /* y / n answers */
-  TUI_A_YES, TUI_A_NO
+  TUI_A_YES, TUI_A_NO,
+  /* L in the check's panel: its decomposition ladder */
+  TUI_A_LADDER
 } tui_action;
 
 typedef struct tui_event {
@@ -45,7 +47,7 @@ typedef enum {
   TUI_PROMPT_CHECK
 } tui_prompt_kind;
 
-#define TUI_CHECK_LINES 10
+#define TUI_CHECK_LINES 16
 
 typedef enum { TUI_CONFIRM_QUIT = 0, TUI_CONFIRM_LOAD } tui_confirm_kind;
 

@@ -6,13 +6,19 @@
  * speed asked for (default study.v_max / 1.2).  It runs in place, one
  * redraw after the answer so "running" is on screen; its envelope over the
  * trains is added as a spectrum run and the verdict goes to a panel that
- * fits the terminal.  No curses. */
+ * fits the terminal.  In that panel L runs the decomposition ladder
+ * (check_ladder.h, `ballast check --explain`) of the same check in the
+ * background worker (progress in the status bar, Esc cancels and keeps the
+ * rungs computed) and shows the rung table in the same panel, 72 columns
+ * wide so that it fits 80.  No curses. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "ballast/check.h"
+#include "ballast/check_ladder.h"
+#include "ballast_lua.h"
 #include "tui_actions.h"
 
 /* interaction solvers: ten trains at every speed take a while in place */
@@ -127,7 +133,8 @@ static void run_check(tui_app *a) {
     if (solver != BL_APPROACH_BRIDGE && step > 0.5)
       line(a, "(speed step %g m/s here; `ballast check --solver %d` checks every 0.5 m/s)", step,
            solver == BL_APPROACH_1 ? 1 : 2);
-    line(a, "the envelope over the trains is in the plot; any key closes this panel");
+    line(a, "the envelope over the trains is in the plot; L explains it rung by rung (the ladder), any other key "
+            "closes this panel");
     a->mode = TUI_MODE_CHECK;
     tui_app_status(a, !r.pass, "EN 1991-2 check: %s (max a %.2f m/s^2, limit %.1f); C again for another line speed",
                    r.pass ? "PASS" : "FAIL", r.a_env, r.limit_a);
@@ -146,4 +153,105 @@ int tui_check_tick(tui_app *a) {
   a->check_pending = 0;
   run_check(a);
   return 1;
+}
+
+/* ---- the decomposition ladder (L in the check's panel) ------------------- */
+
+/* short names of the rungs for a 72-column table (the CLI's text and the
+ * report give the long ones) */
+static const char *const RUNG_SHORT[BL_LADDER_RUNGS] = {
+    "EN: beam + dzeta", "beam, no dzeta", "+ vertical track", "+ kx, cx: paper", "kx(u0) per speed",
+    "paper + dzeta", "vehicle dynamic"};
+
+void tui_check_ladder_start(tui_app *a) {
+  if (a->progress.running) {
+    tui_app_status(a, 1, "a run is in progress (Esc cancels it)");
+    return;
+  }
+  a->mode = TUI_MODE_BROWSE;
+  tui_job job;
+  memset(&job, 0, sizeof job);
+  job.kind = TUI_JOB_LADDER;
+  bl_error err;
+  bl_error_clear(&err);
+  if (tui_resolved_copy(a, &job.model, 1, &err)) {
+    tui_app_status(a, 1, "ladder: %s", err.msg);
+    return;
+  }
+  int fe;
+  bl_approach solver = check_solver(a, &fe);
+  if (solver == BL_APPROACH_BRIDGE) solver = BL_APPROACH_2; /* the interaction rungs' solver */
+  double step = fmax(job.model.study.v_step, TUI_CHECK_STEP_INTERACTION);
+  /* moving loads, as `ballast check --explain` by default (rung 6 needs vehicle models) */
+  job.check = (bl_check_opts){.line_speed_kmh = a->check_line_kmh, .v_step = step, .solver = solver,
+                              .material = -1, .vehicle = BL_VEHICLE_LOADS};
+  if (bl_check_trains_for_span(a->plugins, NULL, job.model.bridge.L, &job.trains, &job.ntrains, &err)) {
+    bl_model_free(&job.model);
+    tui_app_status(a, 1, "ladder: %s", err.msg);
+    return;
+  }
+  if (tui_worker_start(&a->worker, &job, &err)) {
+    tui_app_status(a, 1, "ladder: %s", err.msg);
+    return;
+  }
+  tui_worker_poll(&a->worker, &a->progress);
+  tui_app_status(a, 0, "check ladder running: rungs 0-5 (%s, every %g m/s), line speed %.0f km/h (Esc cancels)",
+                 solver == BL_APPROACH_1 ? "Approach 1" : "Approach 2", step, a->check_line_kmh);
+}
+
+static void pct(char *buf, size_t n, double a, double ref) {
+  if (isfinite(a) && isfinite(ref) && ref > 0) snprintf(buf, n, "%+.1f%%", 100 * (a / ref - 1));
+  else snprintf(buf, n, "-");
+}
+
+void tui_check_ladder_collect(tui_app *a) {
+  tui_run *runs[TUI_WORKER_RESULTS];
+  int n = 0;
+  bl_error err;
+  bl_error_clear(&err);
+  int rc = tui_worker_collect(&a->worker, 0, runs, &n, &err);
+  for (int i = 0; i < n; i++) tui_run_free(runs[i]);
+  tui_worker_poll(&a->worker, &a->progress);
+  bl_check_ladder *l = tui_worker_take_ladder(&a->worker);
+  int nr = 0;
+  for (int k = 0; l && k < BL_LADDER_RUNGS; k++) nr += l->rungs[k].applies && l->rungs[k].computed;
+  if (!nr) {
+    tui_app_status(a, rc != BL_ECANCEL, rc == BL_ECANCEL ? "ladder cancelled before its first rung" : "ladder: %s",
+                   err.msg);
+  } else {
+    const bl_check_result *r0 = &l->rungs[0].res;
+    a->check_nlines = 0;
+    line(a, "check ladder: verdict (rung 0) %s; one change per rung",
+         !r0->complete ? "INCOMPLETE" : r0->pass ? "PASS" : "FAIL");
+    line(a, "%d trains, %.1f..%.1f m/s every %g m/s, interaction rungs %s", r0->ntrains, r0->v_min,
+         r0->v_max_checked, r0->v_step, l->solver == BL_APPROACH_1 ? "Approach 1" : "Approach 2");
+    line(a, "%-4s %-16s %-15s %7s %8s %9s", "rung", "model", "damping [%]", "a_max", "vs prev", "vs rung 0");
+    int partial = 0;
+    for (int k = 0; k < BL_LADDER_RUNGS; k++) {
+      const bl_ladder_rung *g = &l->rungs[k];
+      if (!g->applies || !g->computed) continue;
+      const bl_check_result *r = &g->res;
+      int p = bl_check_ladder_prev(l, k);
+      char dz[24], vs[16] = "", v0[16] = "";
+      if (r->delta_zeta > 0) snprintf(dz, sizeof dz, "%.4f+%.4f", 100 * r->zeta_bridge, 100 * r->delta_zeta);
+      else snprintf(dz, sizeof dz, "%.4f", 100 * r->zeta_bridge);
+      if (g->reused >= 0) snprintf(vs, sizeof vs, "=%d", g->reused);
+      else if (p >= 0) pct(vs, sizeof vs, r->a_env, l->rungs[p].res.a_env);
+      if (k) pct(v0, sizeof v0, r->a_env, r0->a_env);
+      partial |= !r->complete;
+      line(a, "%-4d %-16s %-15s %7.3f %8s %9s%s", k, RUNG_SHORT[k], dz, r->a_env, vs, v0, r->complete ? "" : " *");
+    }
+    for (int k = 3; k <= 4; k++)
+      if (l->rungs[k].applies && l->rungs[k].computed && isfinite(l->zeta_eq[k]))
+        line(a, "zeta_eq %d: bridge-only zeta %.3f %% gives rung %d's a_max (EN %.4f+%.4f)", k,
+             100 * l->zeta_eq[k], k, 100 * l->zeta, 100 * l->delta_zeta);
+    if (partial || rc) line(a, "* incomplete: %s", rc == BL_ECANCEL ? "cancelled, the speeds computed are kept" : err.msg);
+    line(a, "a_max [m/s^2], limit %.1f; the verdict is rung 0's; any key closes", r0->limit_a);
+    a->mode = TUI_MODE_CHECK;
+    if (rc == BL_ECANCEL) tui_app_status(a, 0, "ladder cancelled: %d rung%s shown", nr, nr == 1 ? "" : "s");
+    else if (rc) tui_app_status(a, 1, "ladder: %s (%d rungs shown)", err.msg, nr);
+    else tui_app_status(a, 0, "check ladder: %d rungs (rung 3 %+.1f %% against rung 0)", nr,
+                        l->rungs[3].computed ? 100 * (l->rungs[3].res.a_env / r0->a_env - 1) : NAN);
+  }
+  if (l) bl_check_ladder_free(l), free(l);
 }

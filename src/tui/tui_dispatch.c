@@ -251,8 +251,11 @@ void tui_app_handle(tui_app *a, const tui_event *ev) {
       line_event(&a->pline, ev);
     break;
   case TUI_MODE_CONFIRM: handle_confirm(a, ev); break;
-  case TUI_MODE_HELP:
-  case TUI_MODE_CHECK: a->mode = TUI_MODE_BROWSE; break;
+  case TUI_MODE_HELP: a->mode = TUI_MODE_BROWSE; break;
+  case TUI_MODE_CHECK:
+    if (ev->action == TUI_A_LADDER) tui_check_ladder_start(a);
+    else a->mode = TUI_MODE_BROWSE;
+    break;
   case TUI_MODE_MENU: handle_menu(a, ev); break;
   default: handle_browse(a, ev); break;
   }
@@ -263,7 +266,8 @@ int tui_app_tick(tui_app *a) {
   int was = a->progress.running;
   int fin = tui_worker_poll(&a->worker, &a->progress);
   if (fin) {
-    tui_collect_job(a);
+    if (a->worker.job.kind == TUI_JOB_LADDER) tui_check_ladder_collect(a);
+    else tui_collect_job(a);
     return 1;
   }
   /* the finished members of a sweep join the plot while the others run */

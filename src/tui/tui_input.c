@@ -120,6 +120,9 @@ tui_event tui_input_event(tui_mode mode, int is_key, wint_t ch) {
   case TUI_MODE_HELP:
     if (is_key && ch == KEY_RESIZE) return ev_of(TUI_A_REDRAW);
     return ev_of(TUI_A_CANCEL);
+  case TUI_MODE_CHECK:
+    if (!is_key && (ch == 'L' || ch == 'l')) return ev_of(TUI_A_LADDER);
+    return browse_key(is_key, ch);
   case TUI_MODE_MENU:
     if (is_key && ch == KEY_UP) return ev_of(TUI_A_UP);
     if (is_key && ch == KEY_DOWN) return ev_of(TUI_A_DOWN);

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include "ballast_lua.h"
 #include "ballast/filter.h"
 #include "ballast/solver.h"
 #include "ballast/spectrum.h"
@@ -361,6 +362,42 @@ static int run_sweep(tui_worker *w, bl_error *err) {
   return first_rc;
 }
 
+static void ladder_progress(void *ctx, int done, int total) {
+  tui_worker *w = ctx;
+  pthread_mutex_lock(&w->mu);
+  w->done = done, w->total = total, w->work_done = done, w->work_total = total;
+  pthread_mutex_unlock(&w->mu);
+}
+
+/* The check's ladder: every rung a check of the job's trains (check_ladder.h);
+ * the rungs computed are kept on cancel or failure */
+static int run_ladder(tui_worker *w, bl_error *err) {
+  bl_check_ladder *l = calloc(1, sizeof *l);
+  if (!l) return bl_error_set(err, BL_ENOMEM, "out of memory (check ladder)");
+  bl_check_opts o = w->job.check;
+  o.cancel = &w->cancel, o.progress = ladder_progress, o.progress_ctx = w;
+  set_phase(w, "check ladder");
+  int rc = bl_check_ladder_run(&w->job.model, w->job.trains, w->job.ntrains, &o, l, err);
+  pthread_mutex_lock(&w->mu);
+  w->ladder = l;
+  pthread_mutex_unlock(&w->mu);
+  return rc;
+}
+
+bl_check_ladder *tui_worker_take_ladder(tui_worker *w) {
+  pthread_mutex_lock(&w->mu);
+  bl_check_ladder *l = w->ladder;
+  w->ladder = NULL;
+  pthread_mutex_unlock(&w->mu);
+  return l;
+}
+
+static void free_ladder(bl_check_ladder *l) {
+  if (!l) return;
+  bl_check_ladder_free(l);
+  free(l);
+}
+
 static void *worker_main(void *arg) {
   tui_worker *w = arg;
   bl_error err;
@@ -369,6 +406,7 @@ static void *worker_main(void *arg) {
   switch (w->job.kind) {
   case TUI_JOB_HISTORY: rc = run_history(w, &w->job.model, &err); break;
   case TUI_JOB_SWEEP: rc = run_sweep(w, &err); break;
+  case TUI_JOB_LADDER: rc = run_ladder(w, &err); break;
   default: rc = run_spectrum(w, &w->job.model, "", 0, &err); break;
   }
   pthread_mutex_lock(&w->mu);
@@ -383,11 +421,16 @@ int tui_worker_start(tui_worker *w, tui_job *job, bl_error *err) {
   if (w->started) {
     bl_model_free(&job->model);
     for (int i = 0; i < TUI_SWEEP_MAX; i++) tui_run_free(job->reuse[i]), job->reuse[i] = NULL;
+    bl_check_trains_free(job->trains, job->ntrains);
+    job->trains = NULL, job->ntrains = 0;
     return bl_error_set(err, BL_EINVAL, "a run is still in progress (Esc cancels it)");
   }
   w->job = *job;
   memset(&job->model, 0, sizeof job->model);
   memset(job->reuse, 0, sizeof job->reuse);
+  job->trains = NULL, job->ntrains = 0;
+  free_ladder(w->ladder);
+  w->ladder = NULL;
   w->cancel = 0;
   w->finished = 0;
   w->nresults = 0;
@@ -401,7 +444,7 @@ int tui_worker_start(tui_worker *w, tui_job *job, bl_error *err) {
   w->t_first_curve = -1;
   tui_run_free(w->preview);
   w->preview = NULL;
-  if (job->kind != TUI_JOB_HISTORY) {
+  if (job->kind != TUI_JOB_HISTORY && job->kind != TUI_JOB_LADDER) {
     double *sp = NULL;
     int n = 0;
     if (bl_speed_list(w->job.model.study.v_min, w->job.model.study.v_max, w->job.model.study.v_step, &sp, &n,
@@ -419,6 +462,8 @@ int tui_worker_start(tui_worker *w, tui_job *job, bl_error *err) {
   w->t0 = tui_now();
   if (pthread_create(&w->thread, NULL, worker_main, w) != 0) {
     bl_model_free(&w->job.model);
+    bl_check_trains_free(w->job.trains, w->job.ntrains);
+    w->job.trains = NULL, w->job.ntrains = 0;
     return bl_error_set(err, BL_ENOMEM, "could not start the worker thread");
   }
   w->started = 1;
@@ -487,6 +532,8 @@ int tui_worker_collect(tui_worker *w, int wait, tui_run **runs, int *nruns, bl_e
   if (err) *err = w->err;
   bl_model_free(&w->job.model);
   for (int i = 0; i < TUI_SWEEP_MAX; i++) tui_run_free(w->job.reuse[i]), w->job.reuse[i] = NULL;
+  bl_check_trains_free(w->job.trains, w->job.ntrains);
+  w->job.trains = NULL, w->job.ntrains = 0;
   pthread_mutex_lock(&w->mu);
   tui_run_free(w->preview);
   w->preview = NULL;
@@ -502,6 +549,8 @@ void tui_worker_destroy(tui_worker *w) {
     tui_worker_collect(w, 1, runs, &n, NULL);
     for (int i = 0; i < n; i++) tui_run_free(runs[i]);
   }
+  free_ladder(w->ladder);
+  w->ladder = NULL;
   bl_solver_free(w->cache);
   free(w->cache_key);
   w->cache = NULL;

@@ -6,13 +6,16 @@
 #define BALLAST_TUI_WORKER_H
 
 #include <pthread.h>
+#include "ballast/check_ladder.h"
 #include "ballast/error.h"
 #include "ballast/model.h"
 #include "ballast/params.h"
 #include "ballast/solver.h"
 #include "tui_runs.h"
 
-typedef enum { TUI_JOB_SPECTRUM = 0, TUI_JOB_HISTORY = 1, TUI_JOB_SWEEP = 2 } tui_job_kind;
+/* TUI_JOB_LADDER: the EN check's decomposition ladder (check_ladder.h) of
+ * the job's model and trains with the job's check options */
+typedef enum { TUI_JOB_SPECTRUM = 0, TUI_JOB_HISTORY = 1, TUI_JOB_SWEEP = 2, TUI_JOB_LADDER = 3 } tui_job_kind;
 
 #define TUI_SWEEP_MAX 12
 #define TUI_WORKER_RESULTS TUI_SWEEP_MAX
@@ -32,6 +35,11 @@ typedef struct tui_job {
    * running it again (the worker takes ownership; NULL: run it) */
   tui_run *reuse[TUI_SWEEP_MAX];
   int threads;                  /* spectrum threads, 0 = OpenMP default */
+  /* ladder: the trains (the worker owns them) and the check's options
+   * (cancel and progress are the worker's) */
+  bl_train *trains;
+  int ntrains;
+  bl_check_opts check;
 } tui_job;
 
 typedef struct tui_progress {
@@ -63,6 +71,7 @@ typedef struct tui_worker {
   tui_run *results[TUI_WORKER_RESULTS];
   int nresults, ntaken;         /* ntaken: handed over while running */
   int status;                   /* 0, BL_ECANCEL or an error */
+  bl_check_ladder *ladder;      /* a ladder job's result (the rungs computed), until taken */
   bl_error err;
   /* the last prepared solver, reused while only study.* changes (a new
    * speed needs no new set-up); touched by the worker thread only */
@@ -93,6 +102,10 @@ int tui_progressive_stages(int n, int *stage);
 /* Join a finished (or, with wait = 1, a running) job and hand over its runs
  * (caller owns them).  Returns the job status; err gets its message. */
 int tui_worker_collect(tui_worker *w, int wait, tui_run **runs, int *nruns, bl_error *err);
+/* The ladder of a collected ladder job (the rungs computed, also after a
+ * cancel or a failure); the caller owns it (bl_check_ladder_free, free).
+ * NULL when there is none. */
+bl_check_ladder *tui_worker_take_ladder(tui_worker *w);
 /* Cancel, join and free whatever is left (at exit). */
 void tui_worker_destroy(tui_worker *w);
 /* Parse "PATH m1,m2,..." (or "PATH: m1 m2 ...") for a sweep: PATH must be

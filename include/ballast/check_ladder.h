@@ -11,7 +11,7 @@
  *   4  rung 3 with the per-speed kx of the model's kx(u0) regression (kx_rule.h),
  *      only with a kx rule
  *   5  rung 3 + delta zeta: the paper's model in the standard's place (also with a kx
- *      rule: the per-speed iteration costs 2-3 runs per speed, see performance.md)
+ *      rule: the per-speed iteration costs about 2 runs per speed, see performance.md)
  *   6  rung 3 with the trains' vehicle models (only with vehicle dynamic), no delta zeta
  *
  * Every rung is a bl_check_run with the options it names (the same trains,

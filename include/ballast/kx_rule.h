@@ -11,19 +11,23 @@
  * ln u0 and u0,eq is proportional to w_b0, so the interpolation is exact up
  * to rounding.
  *
- * Per speed, fixed-point iteration: w_0 from the run at the model's kx,
- * kx_{k+1} = R(w_k) and a run at kx_{k+1}, until |kx_{k+1} - kx_k| / kx_k <
- * BL_KX_RULE_TOL, at most BL_KX_RULE_MAXIT runs; the result of a speed is the
- * run at kx_k (the kx consistent with its own deflection to the tolerance).
- * The speeds are taken in blocks of BL_KX_RULE_BLOCK consecutive entries of
- * the speed list; inside a block they run in order and, unless the model's
- * kx already holds (no run), the first run of a speed is at the kx the
- * speed before it converged to instead of R(w_0) (neighbouring speeds have
- * nearly the same kx, so one run usually meets the tolerance).  The blocks
- * depend on the speed list only, so the result does not depend on the
- * number of threads; a speed's kx depends on its block's earlier speeds
- * within the tolerance.  Each block prepares one solver and changes its kx,
- * cx in place (bl_solver_set_ballast_x) where the solver provides it.
+ * Per speed, the root of F(kx) = R(w(kx)) - kx: w_0 from the run at the
+ * model's kx (no run when |F| / kx < BL_KX_RULE_TOL there), then runs at
+ * kx_1, kx_2, ... until |R(w_k) - kx_k| / kx_k < BL_KX_RULE_TOL, at most
+ * BL_KX_RULE_MAXIT runs; the result of a speed is the run at kx_k (the kx
+ * consistent with its own deflection to the tolerance).  Each next kx is
+ * the secant step on F through the last two points (the fixed-point step
+ * kx = R(w) when the slope dF/dkx is not within -10 .. -0.1, i.e. not that
+ * of a contraction); the first run of a speed is at R(w_0) or, when the
+ * speed before it in its block converged, at the kx extrapolated linearly
+ * from the R(w) of the accepted runs of the two speeds before (one speed
+ * before: its value).  The speeds are taken in blocks of BL_KX_RULE_BLOCK
+ * consecutive entries of the speed list, run in order inside a block; the
+ * blocks depend on the speed list only, so the result does not depend on
+ * the number of threads (a speed's kx depends on its block's earlier speeds
+ * within the tolerance).  Each block prepares one solver and changes its
+ * kx, cx in place (bl_solver_set_ballast_x, bit for bit a fresh solver)
+ * where the solver provides it (Approach 2), else prepares one per run.
  * w_b0 is the largest deflection over the output points (the midspan
  * deflection of the first-mode-dominated response; it is the midspan value
  * whenever the maximum lies at x = L/2).

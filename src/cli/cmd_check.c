@@ -43,7 +43,7 @@ static const cli_opt check_opts[] = {
     {"limit-a", "A", "deck acceleration limit in m/s^2 (e.g. a National Annex value) instead of EN 1990 "
                      "A2.4.4.2.1's 3.5 or 5 m/s^2; 0 < A <= 100", 0},
     {"kx-rule", "PLUGIN", "solvers 1/2: each speed gets its own kx from its deflection through this kx(u0) "
-                          "regression (e.g. stollwitzer-kx), fixed-point iteration; 'model': the model's "
+                          "regression (e.g. stollwitzer-kx), secant iteration; 'model': the model's "
                           "ballast.kx_rule; with --explain it adds rung 4 (the model's ballast.kx_rule "
                           "without this option)", 0},
     {"speeds-step", "DV", "speed step in m/s (default 0.5); speeds from 40 m/s (or study.v_min when higher)", 0},

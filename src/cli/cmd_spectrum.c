@@ -23,7 +23,7 @@ static const cli_opt spectrum_opts[] = {
     {"approach", "A", "solver: 1, 2, fe or bridge; a comma list (e.g. 2,bridge) overlays "
                       "spectra (default: the model's solver.approach)", 0},
     {"kx-rule", "PLUGIN", "approaches 1/2: each speed gets its own equivalent-linear kx (and cx) from its own "
-                          "deflection through this kx(u0) regression (e.g. stollwitzer-kx), by fixed-point "
+                          "deflection through this kx(u0) regression (e.g. stollwitzer-kx), by secant "
                           "iteration ('model': the model's ballast.kx_rule); the CSV gains kx, cx and the "
                           "iteration count per speed", 0},
     {"speeds", "VMIN:VMAX:STEP", "train speeds in the unit of --units (m/s by default), inclusive, or a list "

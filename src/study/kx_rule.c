@@ -132,8 +132,8 @@ int bl_spectrum_run_kx(const bl_model *m, bl_approach a, const bl_kx_rule *r, co
   bl_error_clear(&first_err);
   /* blocks of BL_KX_RULE_BLOCK consecutive speeds, fixed by the speed list
    * alone: within a block the speeds run in order, each starting from the
-   * kx its predecessor converged to, so the result does not depend on the
-   * number of threads */
+   * kx extrapolated from the speeds before it, so the result does not
+   * depend on the number of threads (kx_rule.h) */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int b = 0; b < nblocks; b++) {
     bl_error e;
@@ -167,9 +167,9 @@ int bl_spectrum_run_kx(const bl_model *m, bl_approach a, const bl_kx_rule *r, co
           break;
         }
         if (it == BL_KX_RULE_MAXIT) break;
-        /* the secant step on F (at the first run: with the slope of the
-         * speed before, when it has one); the plain fixed-point step R(w)
-         * when the slope is not that of a contraction */
+        /* the secant step on F through the last two points; the plain
+         * fixed-point step R(w) at the first run and when the slope is not
+         * that of a contraction */
         double kx_next = kn;
         if (isfinite(dF) && dF < -BL_KX_RULE_SLOPE_MIN && dF > -1 / BL_KX_RULE_SLOPE_MIN) {
           double ks = kx - F / dF;

@@ -3,7 +3,8 @@
  * rows, a crossing the same peaks (and its filtered midspan trace the
  * filtered peak), Esc keeps the finished speeds, a sweep gives one
  * labelled spectrum per multiplier and refuses a member out of range, and
- * the prepared solver is reused only while nothing but the speed changes. */
+ * the prepared solver is reused only while nothing but the speed changes;
+ * the check's ladder as a job gives the rungs of a direct ladder run. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -318,6 +319,58 @@ static void test_sweep_base_and_reuse(void **state) {
   bl_model_free(&m);
 }
 
+/* The check's ladder as a worker job (L in the check's panel) gives the
+ * rungs of bl_check_ladder_run called directly with the same options, bit
+ * for bit, and hands the ladder over once. */
+static void test_ladder_job(void **state) {
+  (void)state;
+  bl_model m;
+  small_model(&m, 40, 50, 5);
+  bl_error err;
+  bl_train *trains = NULL;
+  int nt = 0;
+  if (bl_check_trains_for_span(plugins, "hslm-a1", m.bridge.L, &trains, &nt, &err)) fail_msg("%s", err.msg);
+  bl_check_opts o = {.line_speed_kmh = 150, .v_step = 5, .solver = BL_APPROACH_2, .material = -1,
+                     .vehicle = BL_VEHICLE_LOADS};
+  o.en.refine = BL_CHECK_REFINE_OFF; /* the dense sweeps around the peaks take 10 x the ladder here */
+  bl_check_ladder ref;
+  if (bl_check_ladder_run(&m, trains, nt, &o, &ref, &err)) fail_msg("%s", err.msg);
+  tui_worker w;
+  tui_worker_init(&w);
+  tui_job job;
+  memset(&job, 0, sizeof job);
+  job.kind = TUI_JOB_LADDER;
+  job.check = o;
+  assert_int_equal(bl_model_copy(&job.model, &m, &err), 0);
+  if (bl_check_trains_for_span(plugins, "hslm-a1", m.bridge.L, &job.trains, &job.ntrains, &err)) fail_msg("%s", err.msg);
+  assert_int_equal(tui_worker_start(&w, &job, &err), 0);
+  assert_null(job.trains); /* the worker owns them */
+  assert_true(wait_done(&w, 300));
+  tui_run *runs[TUI_WORKER_RESULTS];
+  int nr = 0;
+  assert_int_equal(tui_worker_collect(&w, 0, runs, &nr, &err), 0);
+  assert_int_equal(nr, 0);
+  bl_check_ladder *l = tui_worker_take_ladder(&w);
+  assert_non_null(l);
+  assert_null(tui_worker_take_ladder(&w));
+  int nrung = 0;
+  for (int k = 0; k < BL_LADDER_RUNGS; k++) {
+    assert_int_equal(l->rungs[k].applies, ref.rungs[k].applies);
+    if (!ref.rungs[k].applies) continue;
+    assert_true(l->rungs[k].computed && l->rungs[k].res.complete);
+    assert_true(l->rungs[k].res.a_env == ref.rungs[k].res.a_env);
+    nrung++;
+  }
+  assert_int_equal(nrung, 5); /* 0-3 and 5: no kx rule, moving loads */
+  assert_true(l->zeta_eq[3] == ref.zeta_eq[3] && isfinite(l->zeta_eq[3]));
+  bl_check_ladder_free(l);
+  free(l);
+  bl_check_ladder_free(&ref);
+  bl_check_trains_free(trains, nt);
+  tui_worker_destroy(&w);
+  bl_model_free(&m);
+}
+
 /* Progressive order: a coarse grid over the whole range first, each stage
  * halving the spacing, every speed exactly once. */
 static void test_progressive_stages(void **state) {
@@ -399,6 +452,7 @@ int main(void) {
       cmocka_unit_test(test_sweep_family),
       cmocka_unit_test(test_sweep_base_and_reuse),
       cmocka_unit_test(test_progressive_stages),
+      cmocka_unit_test(test_ladder_job),
       cmocka_unit_test(test_progressive_preview),
   };
   return cmocka_run_group_tests(tests, setup, teardown);

@@ -11,10 +11,23 @@
  * ln u0 and u0,eq is proportional to w_b0, so the interpolation is exact up
  * to rounding.
  *
- * Per speed, fixed-point iteration: w_0 from the run at the model's kx,
- * kx_{k+1} = R(w_k) and a run at kx_{k+1}, until |kx_{k+1} - kx_k| / kx_k <
- * BL_KX_RULE_TOL, at most BL_KX_RULE_MAXIT runs; the result of a speed is the
- * run at kx_k (the kx consistent with its own deflection to the tolerance).
+ * Per speed, the root of F(kx) = R(w(kx)) - kx: w_0 from the run at the
+ * model's kx (no run when |F| / kx < BL_KX_RULE_TOL there), then runs at
+ * kx_1, kx_2, ... until |R(w_k) - kx_k| / kx_k < BL_KX_RULE_TOL, at most
+ * BL_KX_RULE_MAXIT runs; the result of a speed is the run at kx_k (the kx
+ * consistent with its own deflection to the tolerance).  Each next kx is
+ * the secant step on F through the last two points (the fixed-point step
+ * kx = R(w) when the slope dF/dkx is not within -10 .. -0.1, i.e. not that
+ * of a contraction); the first run of a speed is at R(w_0) or, when the
+ * speed before it in its block converged, at the kx extrapolated linearly
+ * from the R(w) of the accepted runs of the two speeds before (one speed
+ * before: its value).  The speeds are taken in blocks of BL_KX_RULE_BLOCK
+ * consecutive entries of the speed list, run in order inside a block; the
+ * blocks depend on the speed list only, so the result does not depend on
+ * the number of threads (a speed's kx depends on its block's earlier speeds
+ * within the tolerance).  Each block prepares one solver and changes its
+ * kx, cx in place (bl_solver_set_ballast_x, bit for bit a fresh solver)
+ * where the solver provides it (Approach 2), else prepares one per run.
  * w_b0 is the largest deflection over the output points (the midspan
  * deflection of the first-mode-dominated response; it is the midspan value
  * whenever the maximum lies at x = L/2).
@@ -29,6 +42,8 @@
 
 #define BL_KX_RULE_TOL 1e-3  /* |dkx| / kx at which the iteration stops */
 #define BL_KX_RULE_MAXIT 8   /* at most this many runs per speed beyond the first */
+#define BL_KX_RULE_SLOPE_MIN 0.1 /* secant steps only for slopes -10 < dF/dkx < -0.1 */
+#define BL_KX_RULE_BLOCK 8   /* consecutive speeds run in order, each started from the one before */
 
 typedef struct bl_kx_rule {
   char name[64];   /* the regression plugin */

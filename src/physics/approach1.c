@@ -201,4 +201,4 @@ static void a1_warn(const bl_model *m, char *warn, size_t len) {
 }
 
 const bl_solver_ops bl_approach1_ops = {BL_APPROACH_1, a1_prepare,   a1_run,         a1_destroy, a1_structure,
-                                        a1_max_speed,  a1_speed_error, a1_warn, 1};
+                                        a1_max_speed,  a1_speed_error, a1_warn, NULL, 1};

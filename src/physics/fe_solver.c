@@ -658,4 +658,4 @@ static void fe_warn(const bl_model *m, char *warn, size_t len) {
 }
 
 const bl_solver_ops bl_fe_ops = {BL_APPROACH_FE, fe_prepare, fe_run,   fe_destroy,
-                                 NULL,           fe_max_speed, fe_speed_error, fe_warn, 1};
+                                 NULL,           fe_max_speed, fe_speed_error, fe_warn, NULL, 1};

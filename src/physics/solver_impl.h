@@ -28,6 +28,10 @@ typedef struct bl_solver_ops {
   /* Optional: the warnings (suspicious but legal values) of a model this
    * solver is to run, appended to warn (bl_warn_append); NULL: none. */
   void (*warn)(const bl_model *m, char *warn, size_t len);
+  /* s->model.ballast.kx and cx were changed: rebuild what depends on them so
+   * that runs equal those of a solver prepared with them; on failure s is as
+   * before.  NULL: not provided (bl_solver_set_ballast_x refuses). */
+  int (*set_ballast_x)(struct bl_solver *s, bl_error *err);
   /* 1: the solver takes a deck layout (bridge.spans); 0: refused. */
   int takes_chain;
 } bl_solver_ops;

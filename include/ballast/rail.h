@@ -35,7 +35,7 @@ typedef struct bl_rail_psi {
   double *val;           /* 2*(nel+1) * nmodes: (Psi, Psi') at each node, modes inner */
   double *ih;            /* 1 / element length (nel) */
   double e1, e2;         /* elements per metre on the approaches, on the bridge */
-  /* a chain of spans (issue 22): ns spans, uniform elements in each, nodes at
+  /* a chain of spans (share/doc/model.md, multi-span decks): ns spans, uniform elements in each, nodes at
    * every support; span s from xs[s] with its first element es[s] and ek[s]
    * elements per metre (ns = 0: the single span, e2) */
   int ns;

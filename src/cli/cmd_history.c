@@ -82,7 +82,7 @@ int bl_cmd_history(int argc, char **argv) {
   int dumb = cli_flag(&a, "dumb");
 
   cli_model cm;
-  cli_sigint_install(); /* Ctrl-C in the set-up too (issue 25 item 12) */
+  cli_sigint_install(); /* Ctrl-C in the set-up too, not only between speeds */
   if ((rc = cli_model_load(&a, a.pos[0], &cm))) {
     cli_model_free(&cm);
     return rc;

@@ -1,7 +1,7 @@
 /* cmd_modes.c - `ballast modes MODEL [--json]`: natural
  * frequencies and damping ratios of the coupled track-bridge(-soil) system
  * without the train, and the stiffening of Sect. 5.4.1: the first frequency
- * for kx x {0, 0.5, 1, 2, 5, 10}.  A chain of decks (issue 22): the coupled
+ * for kx x {0, 0.5, 1, 2, 5, 10}.  A chain of decks (share/doc/model.md, multi-span decks): the coupled
  * modes of the whole chain, and beside them each deck alone (the
  * single-span model of that span on the same track), so that the coupling
  * through the track at the joints shows. */

@@ -2,7 +2,7 @@
  * (modes of Sect. 3.1, no track), loaded directly by the axles while they
  * are on the span (0 <= x_k <= Lb).  With train.vehicle = "loads" this is
  * the moving-constant-load model of Fryba; with dynamic cars the vehicles
- * ride directly on the beam.  A chain of decks (issue 22): the chain's modes
+ * ride directly on the beam.  A chain of decks (share/doc/model.md, multi-span decks): the chain's modes
  * on rigid supports (bridge.h), the axles on the whole deck. */
 #include <stdlib.h>
 #include <string.h>

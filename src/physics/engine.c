@@ -80,7 +80,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
     for (int i = 0; i < ncs; i++) kern |= st->kernel[i] != NULL;
   if (bl_eng_ws_alloc(&w, ncs, kern)) return bl_error_set(err, BL_ENOMEM, "out of memory (integrator workspace)");
   /* the set-up of a long train takes a while too: cancellation is looked at
-   * between its parts (issue 25 item 12) */
+   * between its parts (a long train: Ctrl-C is seen within milliseconds) */
 #define SETUP_CANCELLED() (opt->cancel && *opt->cancel)
   if (SETUP_CANCELLED()) {
     rc = bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s while setting up the time integration", v);
@@ -160,7 +160,7 @@ int bl_engine_run_x(const bl_solver *s, const bl_structure *st, double v, const 
       goto done;
     }
     /* every step: a step of a long train (every axle's position, every car) can take
-     * milliseconds (issue 25 item 12) */
+     * milliseconds (a long train: Ctrl-C is seen within milliseconds) */
     if (opt->cancel && *opt->cancel) {
       rc = bl_error_set(err, BL_ECANCEL, "cancelled at speed %g m/s, t = %.4f s", v, t1);
       goto done;

@@ -154,7 +154,7 @@ int bl_eng_ws_alloc(eng_ws *w, int ncs, int kern_tables);
  * points (0: out of memory finding it), and the check of that size against BL_ENG_WS_MAX_BYTES made when
  * a modal solver is prepared: a train whose workspace would exceed it is
  * refused (BL_EINVAL, naming its cars, axles, the size and the limit)
- * before anything of its size is allocated (issue 25 item 12). */
+ * before anything of its size is allocated (a long train: Ctrl-C is seen within milliseconds). */
 #define BL_ENG_WS_MAX_BYTES ((size_t)2 << 30)
 size_t bl_eng_ws_bytes(const bl_solver *s, const bl_structure *st, int npts);
 int bl_eng_ws_check(const bl_solver *s, const bl_structure *st, bl_error *err);

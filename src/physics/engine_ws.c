@@ -9,7 +9,7 @@
  * time (nslot, from the axle spacings), not of the train: the workspace
  * grows linearly with the train's length, except the rail-mode tables of
  * Approach 1 (kd: the kernel at every axle pair's spacing, 3 na^2 per
- * coefficient set; issue 25 item 12). */
+ * coefficient set; a long train is refused before it is allocated). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>

@@ -15,7 +15,7 @@
 
 /* ---- mesh and DOF numbering (fe_mesh.c) --------------------------------- */
 /* The deck the mesh carries: one span (the single-span model) or a chain
- * of spans (issue 22).  cont[s]: the support between span s and s + 1 is
+ * of spans (share/doc/model.md, multi-span decks).  cont[s]: the support between span s and s + 1 is
  * continuous (one shared bridge node), else a deck joint (two nodes on the
  * same rail node); clamped[0], clamped[1]: slope fixed at the first / last
  * end; rigid: bridge w fixed at every support. */

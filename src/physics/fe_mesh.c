@@ -3,7 +3,7 @@
  * interleaved by x ([wr, tr, wb, tb] at a bridge node; at a deck joint the
  * rail node carries the end node of the left deck and the start node of the
  * right one) and the band stays narrow (kd = 7 for one span).  A chain of
- * spans (issue 22) gives each span its own bridge nodes; a continuous
+ * spans (share/doc/model.md, multi-span decks) gives each span its own bridge nodes; a continuous
  * support is one bridge node shared by the two spans. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,7 +1,7 @@
 /* tui_keywatch.h - Esc and Ctrl-C while the workbench waits for something
  * outside the event loop (a gnuplot PNG render): a thread reads the
- * terminal and sets a flag that bl_plot_set_cancel watches (issue 25 items
- * 9 and 24, the workbench's variant). */
+ * terminal and sets a flag that bl_plot_set_cancel watches, so that a slow
+ * render is killed at once and the old file is kept. */
 #ifndef BALLAST_TUI_KEYWATCH_H
 #define BALLAST_TUI_KEYWATCH_H
 

@@ -23,7 +23,7 @@ int bl_eng_cars_init(eng_ws *w) {
   const bl_train *tr = &s->model.train.cars;
   int z0 = 0, ax = 0;
   for (int j = 0; j < w->ncar; j++) {
-    if ((j & 1023) == 1023 && w->cancel && *w->cancel) return -3; /* a long train (a long train: Ctrl-C is seen within milliseconds) */
+    if ((j & 1023) == 1023 && w->cancel && *w->cancel) return -3; /* a long train: Ctrl-C is seen within milliseconds */
     const bl_car *car = &tr->cars[j];
     eng_car *b = &w->cars[j];
     int ni, n = bl_car_dofs(car, &ni);
@@ -75,7 +75,7 @@ int bl_eng_coefs_init(eng_ws *w, eng_coefs *c, double cg, double cb, const bl_ra
   c->cg = cg, c->cb = cb;
   size_t oa = 0, on = 0, onn = 0;
   for (int j = 0; j < w->ncar; j++) {
-    if ((j & 1023) == 1023 && w->cancel && *w->cancel) return -3; /* a long train (a long train: Ctrl-C is seen within milliseconds) */
+    if ((j & 1023) == 1023 && w->cancel && *w->cancel) return -3; /* a long train: Ctrl-C is seen within milliseconds */
     eng_car *cb_ = &w->cars[j];
     int ni = cb_->ni, na = cb_->na;
     double *A = c->Alu + oa, *YC = c->YC + on, *YK = c->YK + on, *E = c->E + on;

@@ -54,7 +54,7 @@ endforeach()
 # wall-clock time (a tmux screen within seconds, an exit within 5 s of a
 # signal, run.sh's first message within 5 s) run alone (RUN_SERIAL), so that
 # a neighbouring test cannot make them miss their time.
-set(BALLAST_SERIAL_TESTS tui_test run_script_test hostile_lua_test)
+set(BALLAST_SERIAL_TESTS tui_test run_script_test hostile_lua_test big_train_test)
 foreach(t ${BALLAST_SERIAL_TESTS})
   if(TEST ${t})
     set_tests_properties(${t} PROPERTIES RUN_SERIAL TRUE)

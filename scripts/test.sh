@@ -19,6 +19,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktra
 (cd "$root/build-asan" && ctest --output-on-failure -j"$jobs" -LE release_only)
 echo "== MPI build (-DBALLAST_MPI=ON)"
 cmake -S "$root" -B "$root/build-mpi" -DCMAKE_BUILD_TYPE=Release -DBALLAST_MPI=ON
-cmake --build "$root/build-mpi" -j"$jobs"
+# only what the MPI tests run (the program, test_montecarlo; layers_test reads the objects)
+cmake --build "$root/build-mpi" -j"$jobs" --target ballast test_montecarlo
 echo "== MPI tests: mpirun -np 2 against the serial run, byte for byte; the layers of the MPI objects"
 (cd "$root/build-mpi" && ctest --output-on-failure -j1 -R 'mpi_test|test_montecarlo|layers_test')

@@ -20,12 +20,23 @@ target_link_options(test_fault PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,-
 file(GLOB SH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
 foreach(sh ${SH_TESTS})
   get_filename_component(name ${sh} NAME_WE)
-  add_test(NAME ${name} COMMAND bash ${sh} $<TARGET_FILE:ballast> ${CMAKE_SOURCE_DIR})
+  set(part "")
+  if(name STREQUAL "tui_test")
+    set(part main) # the workbench but its ladder: tui_ladder_test below
+  endif()
+  add_test(NAME ${name} COMMAND bash ${sh} $<TARGET_FILE:ballast> ${CMAKE_SOURCE_DIR} ${part})
   # exit status 77: the test does not apply to this build (mpi_test without MPI), reported as skipped
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1" TIMEOUT 900
                                           SKIP_RETURN_CODE 77)
 endforeach()
 
+# tui_test runs all of the workbench but the ladder (section 13b), which
+# tui_ladder_test runs alone (release_only: numerical work)
+if(TEST tui_test)
+  add_test(NAME tui_ladder_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tui_test.sh $<TARGET_FILE:ballast>
+                                        ${CMAKE_SOURCE_DIR} ladder)
+  set_tests_properties(tui_ladder_test PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1" TIMEOUT 900)
+endif()
 # Long end-to-end and reference tests carry the label "slow" (ctest -LE slow
 # for a quick local run).  Those whose length is numerical work (long
 # integrations against reference values, convergence studies) also carry
@@ -35,10 +46,10 @@ endforeach()
 # the shorter tests (golden_test, test_fault, test_bridge_fe, check_test, ...;
 # the FE and Approach 2 on a chain of test_fe_chain and chain_solvers_test in
 # chain_cli_test).
-set(BALLAST_SLOW_TESTS test_fe verify_test lua_fig10_test cli_smoke_test test_trends tui_test install_test
+set(BALLAST_SLOW_TESTS test_fe test_rail_kernel verify_test lua_fig10_test cli_smoke_test test_trends tui_test tui_ladder_test install_test
                        test_moving_loads spectrum_reference_test fe_presets_test test_check_refine test_fe_chain
                        chain_solvers_test)
-set(BALLAST_RELEASE_ONLY_TESTS test_fe verify_test lua_fig10_test test_trends install_test test_moving_loads
+set(BALLAST_RELEASE_ONLY_TESTS test_fe test_rail_kernel verify_test lua_fig10_test test_trends tui_ladder_test install_test test_moving_loads
                                spectrum_reference_test fe_presets_test test_check_refine test_fe_chain
                                chain_solvers_test)
 foreach(t ${BALLAST_SLOW_TESTS})
@@ -51,10 +62,10 @@ foreach(t ${BALLAST_SLOW_TESTS})
   endif()
 endforeach()
 # scripts/test.sh runs ctest with one job per core.  The tests that assert a
-# wall-clock time (a tmux screen within seconds, an exit within 5 s of a
-# signal, run.sh's first message within 5 s) run alone (RUN_SERIAL), so that
+# wall-clock time of a terminal (a tmux screen within seconds, run.sh's
+# first message within 5 s) run alone (RUN_SERIAL), so that
 # a neighbouring test cannot make them miss their time.
-set(BALLAST_SERIAL_TESTS tui_test run_script_test hostile_lua_test big_train_test)
+set(BALLAST_SERIAL_TESTS tui_test tui_ladder_test run_script_test)
 foreach(t ${BALLAST_SERIAL_TESTS})
   if(TEST ${t})
     set_tests_properties(${t} PROPERTIES RUN_SERIAL TRUE)

@@ -6,10 +6,13 @@
 # without unsaved edits, Ctrl-C and SIGTERM (also during a study that loops,
 # with a hostile plugin installed): the terminal is restored every time; the
 # EN check's panel (C) and its ladder (L), field expressions (x10, 1.04e7*10).
-# Usage: bash tests/tui_test.sh <path-to-ballast> <source-dir>
+# Usage: bash tests/tui_test.sh <path-to-ballast> <source-dir> [all|main|ladder]
 set -uo pipefail
 BIN=$(readlink -f "$1")
 SRC=$(readlink -f "${2:-.}")
+# PART: all (default), main (all but the ladder, section 13b) or ladder (13b alone)
+PART=${3:-all}
+case $PART in all | main | ladder) ;; *) echo "tui_test: part must be all, main or ladder" >&2; exit 2 ;; esac
 command -v tmux >/dev/null || { echo "tui_test: tmux is required" >&2; exit 1; }
 WORK=$(mktemp -d /tmp/ballast-tui-test.XXXXXX)
 SOCK="ballast-tui-$$"
@@ -75,6 +78,64 @@ finished() {
   # the alternate screen was left: the shell's own output is visible again
   screen | grep -q "WORKBENCH-CLOSED" && ok "$what: screen restored" || fail "$what: screen not restored"
 }
+
+# ---- 13b. the check's decomposition ladder (L in the check's panel) ----
+# (a function: `tui_test.sh BIN SRC ladder` runs it alone, as ctest's
+# tui_ladder_test, release_only: its ten HSLM trains per rung are numerical
+# work; the workbench's ladder job runs under the sanitizers in test_tui_worker)
+section_ladder() {
+  # a coarse speed step (5 m/s) and a low line speed keep it short: 40..50 m/s
+  start 80 24 paper-application
+  check "ladder: opens" "ballast workbench.*paper-application" 30
+  setp study.v_step 5
+  check "ladder: a coarse speed step" "study.v_step = 5" 5
+  # the check itself bridge-only (Approach 2 -> 1 -> FE -> bridge); the ladder's interaction rungs are Approach 2's
+  keys a; keys a; keys a
+  check "ladder: runs use the bridge-only solver" "runs use bridge only" 5
+  keys C; keys C-u; text 150; keys Enter
+  check "ladder: the check's panel offers the ladder" "L explains it rung by rung" 300
+  keys L
+  check "ladder: runs in the background with progress" "check ladder running|check ladder.*left|ladder: rungs" 10
+  check "ladder: the rung table in a panel that fits 80 columns" "│ check ladder: verdict \(rung 0\) (PASS|FAIL)" 300
+  check "ladder: the table's header" "rung model +damping \[%\] +a_max +vs prev +vs rung 0" 5
+  check "ladder: rung 0, the standard's check with delta zeta" "│ 0 +EN: beam \+ dzeta +0\.8125\+0\.[0-9]{4} +[0-9.]+ +│" 5
+  check "ladder: rung 1 against rung 0" "│ 1 +beam, no dzeta +0\.8125 +[0-9.]+ +[+-][0-9.]+% +[+-][0-9.]+% +│" 5
+  check "ladder: rung 3, the paper's model" "│ 3 +\+ kx, cx: paper +0\.8125 +[0-9.]+ +[+-][0-9.]+% +[+-][0-9.]+% +│" 5
+  check "ladder: rung 5, the paper's model with delta zeta" "│ 5 +paper \+ dzeta " 5
+  check "ladder: the equivalent damping" "zeta_eq 3: bridge-only zeta [0-9.]+ % gives rung 3's a_max" 5
+  check "ladder: no rung 6 without vehicle models (moving loads, as the CLI)" "│ 5 +paper \+ dzeta" 5
+  if screen | grep -q "vehicle dynamic"; then fail "ladder: rung 6 shown with moving loads"; else ok "ladder: rung 6 left out"; fi
+  check "ladder: the box closes at its bottom corner" "└─+┘" 5
+  check "ladder: the status says it finished" "check ladder: [0-9] rungs" 5
+  # 120 columns: the same table, the panel redrawn wider
+  $T resize-window -t w -x 120 -y 30
+  check "ladder at 120 columns: the rung table" "│ 5 +paper \+ dzeta " 10
+  check "ladder at 120 columns: the first line whole" "│ check ladder: verdict \(rung 0\) (PASS|FAIL); one change per rung +│" 5
+  keys x
+  check "ladder: any key closes the panel" "check ladder: [0-9] rungs" 5
+  # Esc cancels a ladder like any run of the workbench; the rungs computed are kept
+  setp study.v_step 0.5
+  keys C; keys Enter
+  check "ladder (cancel case): the check's panel" "L explains it rung by rung" 300
+  keys L
+  sleep 0.3
+  keys Escape
+  check "ladder: Esc cancels it" "ladder cancelled" 60
+  keys x
+  keys q
+  keys y
+  finished 0 "quit (ladder case)"
+}
+
+if [ "$PART" = ladder ]; then
+  section_ladder
+  if [ "$fails" -gt 0 ]; then
+    say "tui_test (ladder): $fails failure(s)"
+    exit 1
+  fi
+  say "tui_test (ladder): all passed"
+  exit 0
+fi
 
 # ---- 1. open, edit, run, compare -------------------------------------------------
 start 100 30 paper-application
@@ -457,48 +518,7 @@ keys q
 keys y
 finished 0 "quit (check case)"
 
-# ---- 13b. the check's decomposition ladder (L in the check's panel, issue 20) ----
-# a coarse speed step (5 m/s) and a low line speed keep it short: 40..50 m/s
-start 80 24 paper-application
-check "ladder: opens" "ballast workbench.*paper-application" 30
-setp study.v_step 5
-check "ladder: a coarse speed step" "study.v_step = 5" 5
-# the check itself bridge-only (Approach 2 -> 1 -> FE -> bridge); the ladder's interaction rungs are Approach 2's
-keys a; keys a; keys a
-check "ladder: runs use the bridge-only solver" "runs use bridge only" 5
-keys C; keys C-u; text 150; keys Enter
-check "ladder: the check's panel offers the ladder" "L explains it rung by rung" 300
-keys L
-check "ladder: runs in the background with progress" "check ladder running|check ladder.*left|ladder: rungs" 10
-check "ladder: the rung table in a panel that fits 80 columns" "│ check ladder: verdict \(rung 0\) (PASS|FAIL)" 300
-check "ladder: the table's header" "rung model +damping \[%\] +a_max +vs prev +vs rung 0" 5
-check "ladder: rung 0, the standard's check with delta zeta" "│ 0 +EN: beam \+ dzeta +0\.8125\+0\.[0-9]{4} +[0-9.]+ +│" 5
-check "ladder: rung 1 against rung 0" "│ 1 +beam, no dzeta +0\.8125 +[0-9.]+ +[+-][0-9.]+% +[+-][0-9.]+% +│" 5
-check "ladder: rung 3, the paper's model" "│ 3 +\+ kx, cx: paper +0\.8125 +[0-9.]+ +[+-][0-9.]+% +[+-][0-9.]+% +│" 5
-check "ladder: rung 5, the paper's model with delta zeta" "│ 5 +paper \+ dzeta " 5
-check "ladder: the equivalent damping" "zeta_eq 3: bridge-only zeta [0-9.]+ % gives rung 3's a_max" 5
-check "ladder: no rung 6 without vehicle models (moving loads, as the CLI)" "│ 5 +paper \+ dzeta" 5
-if screen | grep -q "vehicle dynamic"; then fail "ladder: rung 6 shown with moving loads"; else ok "ladder: rung 6 left out"; fi
-check "ladder: the box closes at its bottom corner" "└─+┘" 5
-check "ladder: the status says it finished" "check ladder: [0-9] rungs" 5
-# 120 columns: the same table, the panel redrawn wider
-$T resize-window -t w -x 120 -y 30
-check "ladder at 120 columns: the rung table" "│ 5 +paper \+ dzeta " 10
-check "ladder at 120 columns: the first line whole" "│ check ladder: verdict \(rung 0\) (PASS|FAIL); one change per rung +│" 5
-keys x
-check "ladder: any key closes the panel" "check ladder: [0-9] rungs" 5
-# Esc cancels a ladder like any run of the workbench; the rungs computed are kept
-setp study.v_step 0.5
-keys C; keys Enter
-check "ladder (cancel case): the check's panel" "L explains it rung by rung" 300
-keys L
-sleep 0.3
-keys Escape
-check "ladder: Esc cancels it" "ladder cancelled" 60
-keys x
-keys q
-keys y
-finished 0 "quit (ladder case)"
+[ "$PART" = all ] && section_ladder
 
 # ---- 14. editing: factors and expressions in a field, the sweep asks first (issue 24 item 11) ----
 start 80 24 paper-application
